@@ -1,0 +1,28 @@
+//! Odometry: the robot's own dead-reckoned pose from its encoders. It drifts and slips; ground
+//! truth is something only an outside observer has.
+
+use super::ErrorType;
+use crate::units::{Degrees, Millimetres};
+
+/// A planar pose: x right, y up, heading 0° along +x, counter-clockwise positive.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pose {
+    /// x, mm.
+    pub x: Millimetres,
+    /// y, mm.
+    pub y: Millimetres,
+    /// Heading, degrees.
+    pub heading: Degrees,
+}
+
+/// The encoders' estimate of where the robot is.
+pub trait Odometry: ErrorType {
+    /// The dead-reckoned pose since power-on.
+    fn odometry(&mut self) -> Result<Pose, Self::Error>;
+}
+
+impl<T: Odometry + ?Sized> Odometry for &mut T {
+    fn odometry(&mut self) -> Result<Pose, Self::Error> {
+        T::odometry(self)
+    }
+}

@@ -1,0 +1,105 @@
+//! Errors of the core's own calls: a bad argument is a typed error at the call, never a panic and
+//! never a silently clamped value.
+
+use core::fmt;
+
+use crate::bus::Axis;
+use crate::motion::MotionStatus;
+
+/// What is wrong with an argument.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Problem {
+    /// NaN or infinite.
+    NotFinite,
+    /// Zero or negative where only a positive value makes sense (a speed, an acceleration, a
+    /// torque limit: a zero torque limit would stall at once).
+    NotPositive,
+    /// Not +1 or −1 (`'dir`).
+    NotADirection,
+}
+
+/// A rejected argument: its name (the report's keyword), the problem and the value given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArgError {
+    /// The argument's name, e.g. `"vel"` or `"rotate_accel"`.
+    pub name: &'static str,
+    /// What is wrong with it.
+    pub problem: Problem,
+    /// The value that was given.
+    pub value: f32,
+}
+
+impl fmt::Display for ArgError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let want = match self.problem {
+            Problem::NotFinite => "a finite number",
+            Problem::NotPositive => "positive",
+            Problem::NotADirection => "1 or -1",
+        };
+        write!(f, "`{}` must be {}, got {}", self.name, want, self.value)
+    }
+}
+
+/// A default key that does not exist (`set_default("speed", ..)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnknownKey;
+
+impl fmt::Display for UnknownKey {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("unknown default key (expected one of vel, accel, dir, torque, rotate_vel, rotate_accel, rotate_dir, rotate_torque)")
+    }
+}
+
+/// Checks that `value` is finite and positive.
+pub(crate) fn positive(name: &'static str, value: f32) -> Result<f32, ArgError> {
+    if !value.is_finite() {
+        Err(ArgError { name, problem: Problem::NotFinite, value })
+    } else if value <= 0.0 {
+        Err(ArgError { name, problem: Problem::NotPositive, value })
+    } else {
+        Ok(value)
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f32) -> Result<f32, ArgError> {
+    if value.is_finite() { Ok(value) } else { Err(ArgError { name, problem: Problem::NotFinite, value }) }
+}
+
+/// Why a motion did not end with a result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MotionError<E> {
+    /// An argument was rejected before anything moved.
+    Arg(ArgError),
+    /// The impediment detector fired and the handler raised it (section 6.3, Figure 17 Example
+    /// 2: "Error: Impediment translate"). The motors were stopped; the status is the debugger's.
+    Impediment(MotionStatus),
+    /// Another motion already drives this axis.
+    AxisBusy(Axis),
+    /// The bus failed.
+    Bus(E),
+}
+
+impl<E> From<ArgError> for MotionError<E> {
+    fn from(e: ArgError) -> Self {
+        MotionError::Arg(e)
+    }
+}
+
+impl<E: fmt::Debug> fmt::Display for MotionError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MotionError::Arg(e) => e.fmt(f),
+            MotionError::Impediment(s) => write!(
+                f,
+                "impediment during {} after {:.1} {} in {:.2} s",
+                s.motion.name(),
+                s.distance,
+                s.motion.unit(),
+                s.time.0
+            ),
+            MotionError::AxisBusy(axis) => write!(f, "the {axis:?} axis is already driven by another motion"),
+            MotionError::Bus(e) => write!(f, "bus error: {e:?}"),
+        }
+    }
+}

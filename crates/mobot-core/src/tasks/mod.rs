@@ -1,0 +1,17 @@
+//! Lightweight tasks (section 6: "light-weight processes (threads) implemented using
+//! continuations"). Here a task is a future stored wherever its owner likes (no heap), and a
+//! robot's [`Tasks`] polls each once per control tick, in a fixed order.
+
+mod button;
+mod compose;
+mod executor;
+mod output;
+mod sync;
+mod time;
+
+pub use button::button_action;
+pub use compose::{join, race, Either, Join, Race};
+pub use executor::{Full, TaskId, TaskState, Tasks};
+pub use output::{Fault, Task, TaskExit, TaskOutput};
+pub use sync::{wait_until, Lock, Signal, WaitUntil};
+pub use time::{NextTick, Sleep};
