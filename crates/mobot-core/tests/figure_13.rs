@@ -183,6 +183,7 @@ fn composed_predicates_short_circuit_like_scheme_or() {
     );
     let (stop_tick, out) = finish(&r, pin!(r.translate().until(p)), 1000).unwrap();
     assert_eq!(out, Ok(Outcome::Until(true)));
-    assert!(stop_tick > 0);
-    assert_eq!(b_calls.get(), stop_tick, "b ran on every tick before a stopped the motion, and not on that tick");
+    // The predicate runs from the tick after the start (tick 0) up to the stopping tick.
+    assert!(stop_tick > 1);
+    assert_eq!(b_calls.get(), stop_tick - 1, "b ran on every tick before a stopped the motion, and not on that tick");
 }

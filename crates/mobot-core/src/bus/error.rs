@@ -28,6 +28,13 @@ pub trait Error: Debug {
     fn kind(&self) -> ErrorKind;
 }
 
+/// A kind is itself an error, so a reduced error (a task's fault) is still one.
+impl Error for ErrorKind {
+    fn kind(&self) -> ErrorKind {
+        *self
+    }
+}
+
 /// The error of a module that cannot fail, such as a simulated one.
 impl Error for Infallible {
     fn kind(&self) -> ErrorKind {

@@ -14,7 +14,7 @@ use crate::robot::Robot;
 
 pin_project! {
     /// A `translate` or `rotate` call. Nothing happens until it is awaited; it starts at its first
-    /// poll and is polled once per control tick. Dropping it before it ends stops the axis
+    /// poll, evaluates its predicate from the next tick on, once per control tick. Dropping it before it ends stops the axis
     /// (unless `'on-exit` says to leave it running).
     #[must_use = "a motion does nothing unless awaited"]
     pub struct Motion<'r, B: Bus, U> {
@@ -116,13 +116,18 @@ impl<B: Bus, U: Until> Future for Motion<'_, B, U> {
             return Poll::Pending;
         }
         if this.run.is_none() {
-            match MotionRun::start(this.robot, this.args, U::GIVEN) {
-                Ok(run) => *this.run = Some(run),
+            return match MotionRun::start(this.robot, this.args, U::GIVEN) {
+                // The predicate is first evaluated at the next tick, once the axis has run: a
+                // motion always takes at least one tick, so a loop of motions cannot spin.
+                Ok(run) => {
+                    *this.run = Some(run);
+                    Poll::Pending
+                }
                 Err(e) => {
                     *this.ended = true;
-                    return Poll::Ready(Err(e));
+                    Poll::Ready(Err(e))
                 }
-            }
+            };
         }
         let Some(run) = this.run.as_mut() else { return Poll::Pending };
         let out = run.poll(this.robot, this.until);
