@@ -242,5 +242,6 @@ fn a_loop_of_motions_ended_at_once_still_yields_every_tick() {
     for _ in 0..10 {
         assert!(program.as_mut().poll(&mut cx).is_pending());
     }
-    assert_eq!(motions.get(), 5, "two polls per motion: the start, then the predicate");
+    // Tick 0 starts the first motion; every later tick ends one and starts the next.
+    assert_eq!(motions.get(), 9, "one motion per tick, never more");
 }
