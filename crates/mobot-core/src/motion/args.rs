@@ -45,10 +45,11 @@ impl MotionArgs {
     /// succeeds, so a bad argument never moves the robot.
     pub fn resolve(&self, defaults: &Defaults) -> Result<Resolved, ArgError> {
         let d = defaults.for_axis(self.kind.axis());
-        let (rotating, by_name) = (self.kind == MotionKind::Rotate, "by");
+        // Errors name the defaults key the value stands for, e.g. `rotate_vel`.
+        let rotating = self.kind == MotionKind::Rotate;
         let name = |t: &'static str, r: &'static str| if rotating { r } else { t };
         let by = match self.by {
-            Some(by) => Some(finite(by_name, by)?),
+            Some(by) => Some(finite("by", by)?),
             None => None,
         };
         Ok(Resolved {

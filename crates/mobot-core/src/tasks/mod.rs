@@ -13,5 +13,5 @@ pub use button::button_action;
 pub use compose::{join, race, Either, Join, Race};
 pub use executor::{Full, TaskId, TaskState, Tasks};
 pub use output::{Fault, Task, TaskExit, TaskOutput};
-pub use sync::{wait_until, Lock, Signal, WaitUntil};
+pub use sync::{wait_until, Lock, LockGuard, Signal, WaitUntil};
 pub use time::{NextTick, Sleep};

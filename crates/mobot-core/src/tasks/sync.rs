@@ -4,6 +4,7 @@
 
 use core::cell::{Cell, RefCell, RefMut};
 use core::future::Future;
+use core::ops::{Deref, DerefMut};
 use core::pin::Pin;
 use core::task::{Context, Poll};
 
@@ -56,14 +57,14 @@ impl<T> Lock<T> {
     }
 
     /// Takes the lock now if it is free.
-    pub fn try_lock(&self) -> Option<RefMut<'_, T>> {
-        self.value.try_borrow_mut().ok()
+    pub fn try_lock(&self) -> Option<LockGuard<'_, T>> {
+        self.value.try_borrow_mut().ok().map(LockGuard)
     }
 
-    /// Waits for the lock; it is held until the guard is dropped.
-    pub fn lock(&self) -> impl Future<Output = RefMut<'_, T>> + '_ {
+    /// Waits for the lock; it is held, across ticks if need be, until the guard is dropped.
+    pub fn lock(&self) -> impl Future<Output = LockGuard<'_, T>> + '_ {
         core::future::poll_fn(move |_| match self.value.try_borrow_mut() {
-            Ok(guard) => Poll::Ready(guard),
+            Ok(guard) => Poll::Ready(LockGuard(guard)),
             Err(_) => Poll::Pending,
         })
     }
@@ -71,6 +72,23 @@ impl<T> Lock<T> {
     /// Whether some task holds it.
     pub fn is_locked(&self) -> bool {
         self.value.try_borrow_mut().is_err()
+    }
+}
+
+/// A held [`Lock`]; holding it across `.await` is what it is for.
+#[derive(Debug)]
+pub struct LockGuard<'a, T>(RefMut<'a, T>);
+
+impl<T> Deref for LockGuard<'_, T> {
+    type Target = T;
+    fn deref(&self) -> &T {
+        &self.0
+    }
+}
+
+impl<T> DerefMut for LockGuard<'_, T> {
+    fn deref_mut(&mut self) -> &mut T {
+        &mut self.0
     }
 }
 
