@@ -1,3 +1,27 @@
-//! The simulated world (rapier2d) whose robots implement the `mobot-core` bus traits.
+//! The simulated world of mobot: a deterministic, top-down rapier2d world in which robots push
+//! furniture (MECHANICS.md has the mechanics it must reproduce).
 //!
-//! Nothing is implemented here yet: the world arrives with the simulator issue.
+//! This layer is the physics: [`World`] (SI units inside: metres, kilograms, seconds, radians),
+//! objects with floor friction from a pressure distribution ([`friction`]), fixed walls, and the
+//! kinematic pusher probe used by the mechanics tests. Robots and the mobot-core bus come later,
+//! as does the public millimetre/degree edge.
+//!
+//! Contact friction: every collider uses rapier's `Min` combine rule, so a contact's μ is the
+//! smaller of its two surfaces'. Robot and pusher surfaces default to [`GRIPPY`] (μ = 10), which
+//! makes an object's `surface_friction` the robot–object μ_c; a pusher given a lower friction
+//! (e.g. 0 for a frictionless probe) imposes its own.
+
+pub mod error;
+pub mod friction;
+pub mod rng;
+pub mod shapes;
+pub mod world;
+
+pub use error::{BlowUp, BlowUpCause, SimError};
+pub use friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams, Support};
+pub use rng::SeededStream;
+pub use shapes::{COUCH_SIZE, DEFAULT_SUPPORT_POINTS, FILE_CABINET_SIZE, ROBOT_DIAMETER, Shape};
+pub use world::{
+    BodyId, BodyKind, GRIPPY, ObjectSpec, Pose, PusherSpec, STANDARD_GRAVITY, Twist, WallSpec,
+    World, WorldConfig,
+};

@@ -1,0 +1,881 @@
+//! The top-down physical world: rapier2d plus distributed floor friction (SI units inside).
+
+use rapier2d::math::{Pose as RPose, Vector as RVec};
+use rapier2d::prelude::*;
+
+use crate::error::{BlowUp, BlowUpCause, SimError};
+use crate::friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams};
+use crate::rng::SeededStream;
+use crate::shapes::{DEFAULT_SUPPORT_POINTS, Shape};
+
+/// Friction of robot and pusher surfaces unless set otherwise: so grippy that, under the `Min`
+/// combine rule, the object's own surface friction is the contact's μ_c.
+pub const GRIPPY: f64 = 10.0;
+
+/// Standard gravity, m/s² (only the floor's normal load uses it: the plane has no gravity).
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// A body of the world, numbered in insertion order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct BodyId(pub usize);
+
+/// A planar pose: position of the body's reference point (metres) and heading (radians, CCW).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Pose {
+    /// x, metres.
+    pub x: f64,
+    /// y, metres.
+    pub y: f64,
+    /// Heading, radians counter-clockwise, in (−π, π].
+    pub theta: f64,
+}
+
+/// A planar velocity: of a point (m/s) and the body's angular velocity (rad/s, CCW).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Twist {
+    /// Velocity along x, m/s.
+    pub vx: f64,
+    /// Velocity along y, m/s.
+    pub vy: f64,
+    /// Angular velocity, rad/s counter-clockwise.
+    pub omega: f64,
+}
+
+/// What a body is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BodyKind {
+    /// A piece of furniture: dynamic, with distributed floor friction.
+    Object,
+    /// A fixed wall.
+    Wall,
+    /// A kinematic probe disc that moves exactly as commanded.
+    Pusher,
+}
+
+/// World settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorldConfig {
+    /// Physics steps per second (fixed step).
+    pub physics_hz: f64,
+    /// Gravity for the floor's normal load, m/s².
+    pub gravity: f64,
+    /// Seed from which every random stream (e.g. centre-of-friction drift) is derived.
+    pub seed: u64,
+    /// A body faster than this (m/s) is a blow-up. Furniture and robots move at well under 2 m/s.
+    pub max_speed: f64,
+    /// A body spinning faster than this (rad/s) is a blow-up.
+    pub max_angular_speed: f64,
+    /// rapier's solver iterations (TGS substeps) per step. One: with substeps the body's positions
+    /// move with partially re-converged velocities after the floor-friction impulse, which shows
+    /// up as ~1 % slip at a "sticking" pusher; a single, fully converged solve does not.
+    pub solver_iterations: usize,
+    /// rapier's Gauss–Seidel iterations inside each substep: enough for the pusher–object
+    /// contact (normal and tangential rows coupled through the object's inertia) to converge.
+    pub pgs_iterations: usize,
+    /// Floor-friction solve settings.
+    pub friction: FrictionSolverParams,
+    /// Natural frequency (Hz) and damping ratio of rapier's contact constraints (contacts with
+    /// fixed bodies get twice the frequency). rapier's default (30 Hz, ζ = 10) is tuned for piles
+    /// and lets a pusher sink into the object for tens of steps, so the object lags it by ~0.5 %;
+    /// furniture and robot bumpers are stiff.
+    pub contact_stiffness: (f64, f64),
+}
+
+impl Default for WorldConfig {
+    fn default() -> Self {
+        Self {
+            physics_hz: 1000.0,
+            gravity: STANDARD_GRAVITY,
+            seed: 0,
+            max_speed: 20.0,
+            max_angular_speed: 200.0,
+            solver_iterations: 1,
+            pgs_iterations: 16,
+            friction: FrictionSolverParams::default(),
+            contact_stiffness: (1000.0, 1.0),
+        }
+    }
+}
+
+/// A piece of furniture.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectSpec {
+    /// Footprint.
+    pub shape: Shape,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Object–floor friction coefficient μ_s.
+    pub floor_friction: f64,
+    /// Object–robot (surface) friction coefficient μ_c.
+    pub surface_friction: f64,
+    /// Centre-of-friction offset from the footprint's centroid, metres (object frame).
+    pub cof_offset: [f64; 2],
+    /// Optional drift of the centre of friction.
+    pub cof_drift: Option<CofDrift>,
+    /// Number of support points (see [`DEFAULT_SUPPORT_POINTS`]).
+    pub support_points: usize,
+}
+
+impl ObjectSpec {
+    /// An object with μ_s = 0.5, μ_c = 0.3, centred friction, no drift, default support.
+    pub fn new(shape: Shape, mass: f64) -> Self {
+        Self {
+            shape,
+            mass,
+            floor_friction: 0.5,
+            surface_friction: 0.3,
+            cof_offset: [0.0, 0.0],
+            cof_drift: None,
+            support_points: DEFAULT_SUPPORT_POINTS,
+        }
+    }
+}
+
+/// A fixed wall: a segment with thickness (a rectangle whose centre line is the segment).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WallSpec {
+    /// One end of the centre line, metres.
+    pub start: [f64; 2],
+    /// The other end, metres.
+    pub end: [f64; 2],
+    /// Thickness, metres.
+    pub thickness: f64,
+    /// Surface friction against objects and robots.
+    pub friction: f64,
+}
+
+/// The pusher probe: a small stiff disc that moves exactly as commanded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PusherSpec {
+    /// Radius, metres.
+    pub radius: f64,
+    /// Contact friction μ_c (combined with the object's by `Min`).
+    pub friction: f64,
+}
+
+impl Default for PusherSpec {
+    fn default() -> Self {
+        Self {
+            radius: 0.02,
+            friction: GRIPPY,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Body {
+    name: String,
+    kind: BodyKind,
+    handle: RigidBodyHandle,
+    friction: Option<FloorFriction>,
+    mass: f64,
+    inertia: f64,
+    /// Centre of mass in the body frame.
+    com: [f64; 2],
+    /// Persistent external force (world frame, at the centre of mass) and torque.
+    force: [f64; 2],
+    torque: f64,
+    /// Unwrapped cumulative rotation since insertion, radians.
+    turned: f64,
+    last_rot: [f64; 2],
+}
+
+/// The physical world: rapier2d seen from above (no gravity in the plane) with floor friction from
+/// each object's pressure distribution. Deterministic: fixed step, bodies processed in insertion
+/// order, transcendentals through libm, no hash-map iteration.
+pub struct World {
+    physics: PhysicsWorld,
+    config: WorldConfig,
+    dt: f64,
+    bodies: Vec<Body>,
+    steps: u64,
+    time: f64,
+    poisoned: Option<BlowUp>,
+}
+
+fn invalid(what: &'static str, reason: impl Into<String>) -> SimError {
+    SimError::InvalidArgument {
+        what,
+        reason: reason.into(),
+    }
+}
+
+fn finite_pos(what: &'static str, x: f64) -> Result<f64, SimError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(invalid(
+            what,
+            format!("must be finite and positive, got {x}"),
+        ))
+    }
+}
+
+fn finite_nonneg(what: &'static str, x: f64) -> Result<f64, SimError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(invalid(what, format!("must be finite and ≥ 0, got {x}")))
+    }
+}
+
+fn finite2(what: &'static str, p: [f64; 2]) -> Result<[f64; 2], SimError> {
+    if p[0].is_finite() && p[1].is_finite() {
+        Ok(p)
+    } else {
+        Err(invalid(what, "must be finite"))
+    }
+}
+
+fn v32(p: [f64; 2]) -> RVec {
+    RVec::new(p[0] as f32, p[1] as f32)
+}
+
+impl World {
+    /// An empty floor.
+    pub fn new(config: WorldConfig) -> Result<Self, SimError> {
+        finite_pos("physics_hz", config.physics_hz)?;
+        finite_pos("gravity", config.gravity)?;
+        finite_pos("max_speed", config.max_speed)?;
+        finite_pos("max_angular_speed", config.max_angular_speed)?;
+        if config.solver_iterations == 0 {
+            return Err(invalid("solver_iterations", "must be at least 1"));
+        }
+        if config.friction.kappa.is_nan() || config.friction.kappa < 1.0 {
+            return Err(invalid(
+                "friction.kappa",
+                "must be ≥ 1 (below it the stick test is unsound)",
+            ));
+        }
+        let mut physics = PhysicsWorld::new();
+        // Top-down: the floor's weight enters only through the friction model.
+        physics.gravity = RVec::ZERO;
+        let p = &mut physics.integration_parameters;
+        p.num_solver_iterations = config.solver_iterations;
+        p.num_internal_pgs_iterations = config.pgs_iterations.max(1);
+        // Recycled contacts may be up to 5 cm stale: far too coarse for millimetre pushing.
+        p.contact_recycling = false;
+        let (f, z) = config.contact_stiffness;
+        p.contact_softness = rapier2d::dynamics::SpringCoefficients::new(f as f32, z as f32);
+        p.static_contact_softness =
+            rapier2d::dynamics::SpringCoefficients::new(2.0 * f as f32, z as f32);
+        let mut w = Self {
+            physics,
+            dt: 0.0,
+            config,
+            bodies: Vec::new(),
+            steps: 0,
+            time: 0.0,
+            poisoned: None,
+        };
+        w.set_physics_hz(w.config.physics_hz)?;
+        Ok(w)
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &WorldConfig {
+        &self.config
+    }
+
+    /// Changes the fixed physics rate.
+    pub fn set_physics_hz(&mut self, hz: f64) -> Result<(), SimError> {
+        finite_pos("physics_hz", hz)?;
+        self.config.physics_hz = hz;
+        self.dt = 1.0 / hz;
+        self.physics.integration_parameters.dt = self.dt as f32;
+        Ok(())
+    }
+
+    /// The physics step, seconds.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Simulated time, seconds.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Physics steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Gravity used for floor loads.
+    pub fn gravity(&self) -> f64 {
+        self.config.gravity
+    }
+
+    /// All bodies, in insertion order.
+    pub fn body_ids(&self) -> impl Iterator<Item = BodyId> + '_ {
+        (0..self.bodies.len()).map(BodyId)
+    }
+
+    /// A body by name.
+    pub fn find(&self, name: &str) -> Result<BodyId, SimError> {
+        self.bodies
+            .iter()
+            .position(|b| b.name == name)
+            .map(BodyId)
+            .ok_or_else(|| SimError::UnknownName(name.to_string()))
+    }
+
+    /// A body's name.
+    pub fn name(&self, id: BodyId) -> Result<&str, SimError> {
+        Ok(&self.body(id)?.name)
+    }
+
+    /// A body's kind.
+    pub fn kind(&self, id: BodyId) -> Result<BodyKind, SimError> {
+        Ok(self.body(id)?.kind)
+    }
+
+    fn body(&self, id: BodyId) -> Result<&Body, SimError> {
+        self.bodies.get(id.0).ok_or(SimError::UnknownBody(id))
+    }
+
+    fn body_mut(&mut self, id: BodyId) -> Result<&mut Body, SimError> {
+        self.bodies.get_mut(id.0).ok_or(SimError::UnknownBody(id))
+    }
+
+    fn check_name(&self, name: &str) -> Result<(), SimError> {
+        if name.is_empty() {
+            return Err(invalid("name", "must not be empty"));
+        }
+        if self.bodies.iter().any(|b| b.name == name) {
+            return Err(SimError::DuplicateName(name.to_string()));
+        }
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)] // private constructor of one record
+    fn push_body(
+        &mut self,
+        name: &str,
+        kind: BodyKind,
+        handle: RigidBodyHandle,
+        friction: Option<FloorFriction>,
+        mass: f64,
+        inertia: f64,
+        com: [f64; 2],
+    ) -> BodyId {
+        let rot = *self.physics.bodies[handle].rotation();
+        self.bodies.push(Body {
+            name: name.to_string(),
+            kind,
+            handle,
+            friction,
+            mass,
+            inertia,
+            com,
+            force: [0.0; 2],
+            torque: 0.0,
+            turned: 0.0,
+            last_rot: [rot.cos() as f64, rot.sin() as f64],
+        });
+        BodyId(self.bodies.len() - 1)
+    }
+
+    /// Adds a piece of furniture at `pose` (pose of the shape's frame origin).
+    pub fn add_object(
+        &mut self,
+        name: &str,
+        spec: &ObjectSpec,
+        pose: Pose,
+    ) -> Result<BodyId, SimError> {
+        self.check_name(name)?;
+        spec.shape.validate().map_err(|r| invalid("shape", r))?;
+        let mass = finite_pos("mass", spec.mass)?;
+        let mu_s = finite_nonneg("floor_friction", spec.floor_friction)?;
+        let mu_c = finite_nonneg("surface_friction", spec.surface_friction)?;
+        finite2("cof_offset", spec.cof_offset)?;
+        if spec.support_points == 0 {
+            return Err(invalid("support_points", "must be at least 1"));
+        }
+        check_pose(pose)?;
+        if let Some(d) = spec.cof_drift {
+            finite_nonneg("cof_drift.sigma", d.sigma)?;
+            finite_pos("cof_drift.tau", d.tau)?;
+            finite_pos("cof_drift.interval", d.interval)?;
+            finite_nonneg("cof_drift.limit", d.limit)?;
+        }
+        // Uniform density: inertia from the footprint's polar moment, centre of mass at its
+        // centroid. The centre of friction is separate (floor pressure × μ may be uneven).
+        let (area, com, polar) = spec.shape.area_properties();
+        let inertia = mass * polar / area;
+        let mut support = spec
+            .shape
+            .support(spec.support_points)
+            .map_err(|r| invalid("shape", r))?;
+        support
+            .set_offset(spec.cof_offset)
+            .map_err(|r| invalid("cof_offset", r))?;
+        let mut friction = FloorFriction::new(support, mu_s, mass, inertia, com);
+        if let Some(d) = spec.cof_drift {
+            let stream = SeededStream::derive(
+                self.config.seed,
+                0x00C0_F000_0000_0000 ^ self.bodies.len() as u64,
+            );
+            friction.set_drift(d, stream);
+        }
+
+        let rb = RigidBodyBuilder::dynamic()
+            .pose(RPose::new(v32([pose.x, pose.y]), pose.theta as f32))
+            // Sleeping would freeze a body our friction solve is holding; keep everything awake.
+            .can_sleep(false)
+            .additional_mass_properties(MassProperties::new(v32(com), mass as f32, inertia as f32))
+            .build();
+        let handle = self.physics.bodies.insert(rb);
+        for piece in spec.shape.convex_pieces() {
+            let pts: Vec<RVec> = piece.iter().map(|p| v32(*p)).collect();
+            let c = ColliderBuilder::convex_hull(&pts)
+                .ok_or_else(|| invalid("shape", "degenerate convex piece"))?
+                .density(0.0)
+                .friction(mu_c as f32)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0)
+                .restitution_combine_rule(CoefficientCombineRule::Min)
+                .build();
+            self.physics
+                .colliders
+                .insert_with_parent(c, handle, &mut self.physics.bodies);
+        }
+        Ok(self.push_body(
+            name,
+            BodyKind::Object,
+            handle,
+            Some(friction),
+            mass,
+            inertia,
+            com,
+        ))
+    }
+
+    /// Adds a fixed wall.
+    pub fn add_wall(&mut self, name: &str, spec: &WallSpec) -> Result<BodyId, SimError> {
+        self.check_name(name)?;
+        let a = finite2("start", spec.start)?;
+        let b = finite2("end", spec.end)?;
+        let t = finite_pos("thickness", spec.thickness)?;
+        let mu = finite_nonneg("friction", spec.friction)?;
+        let len = libm::hypot(b[0] - a[0], b[1] - a[1]);
+        if len.is_nan() || len <= 0.0 {
+            return Err(invalid("end", "a wall needs distinct start and end"));
+        }
+        let angle = libm::atan2(b[1] - a[1], b[0] - a[0]);
+        let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+        let rb = RigidBodyBuilder::fixed()
+            .pose(RPose::new(v32(mid), angle as f32))
+            .build();
+        let handle = self.physics.bodies.insert(rb);
+        let c = ColliderBuilder::cuboid((len / 2.0) as f32, (t / 2.0) as f32)
+            .friction(mu as f32)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0)
+            .restitution_combine_rule(CoefficientCombineRule::Min)
+            .build();
+        self.physics
+            .colliders
+            .insert_with_parent(c, handle, &mut self.physics.bodies);
+        Ok(self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]))
+    }
+
+    /// Adds a pusher probe at `position`, at rest.
+    pub fn add_pusher(
+        &mut self,
+        name: &str,
+        spec: &PusherSpec,
+        position: [f64; 2],
+    ) -> Result<BodyId, SimError> {
+        self.check_name(name)?;
+        let r = finite_pos("radius", spec.radius)?;
+        let mu = finite_nonneg("friction", spec.friction)?;
+        finite2("position", position)?;
+        // Velocity-based kinematic: infinite mass, follows its commanded velocity whatever the load.
+        let rb = RigidBodyBuilder::kinematic_velocity_based()
+            .translation(v32(position))
+            .can_sleep(false)
+            .build();
+        let handle = self.physics.bodies.insert(rb);
+        let c = ColliderBuilder::ball(r as f32)
+            .friction(mu as f32)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0)
+            .restitution_combine_rule(CoefficientCombineRule::Min)
+            .build();
+        self.physics
+            .colliders
+            .insert_with_parent(c, handle, &mut self.physics.bodies);
+        Ok(self.push_body(name, BodyKind::Pusher, handle, None, 0.0, 0.0, [0.0; 2]))
+    }
+
+    /// Commands a pusher's velocity (m/s, world frame); it keeps it until told otherwise.
+    pub fn set_pusher_velocity(&mut self, id: BodyId, v: [f64; 2]) -> Result<(), SimError> {
+        let b = self.body(id)?;
+        if b.kind != BodyKind::Pusher {
+            return Err(SimError::WrongKind {
+                body: id,
+                expected: "pusher",
+            });
+        }
+        let h = b.handle;
+        // Not validated here on purpose: a non-finite command is caught by `step` as a blow-up.
+        self.physics.bodies[h].set_linvel(v32(v), true);
+        Ok(())
+    }
+
+    /// The pose of a body's reference point (the frame its shape is given in).
+    pub fn pose(&self, id: BodyId) -> Result<Pose, SimError> {
+        let rb = &self.physics.bodies[self.body(id)?.handle];
+        let t = rb.translation();
+        let r = rb.rotation();
+        Ok(Pose {
+            x: t.x as f64,
+            y: t.y as f64,
+            theta: libm::atan2(r.sin() as f64, r.cos() as f64),
+        })
+    }
+
+    /// Cumulative signed rotation since the body was added, radians (unwrapped).
+    pub fn turned(&self, id: BodyId) -> Result<f64, SimError> {
+        Ok(self.body(id)?.turned)
+    }
+
+    /// Velocity of the body's reference point and its angular velocity (world frame).
+    pub fn velocity(&self, id: BodyId) -> Result<Twist, SimError> {
+        let b = self.body(id)?;
+        let rb = &self.physics.bodies[b.handle];
+        let v = rb.linvel();
+        let w = rb.angvel() as f64;
+        // rapier's linvel is the centre of mass's; shift it to the reference point.
+        let d = self.com_offset_world(b, rb);
+        Ok(Twist {
+            vx: v.x as f64 + w * d[1],
+            vy: v.y as f64 - w * d[0],
+            omega: w,
+        })
+    }
+
+    fn com_offset_world(&self, b: &Body, rb: &RigidBody) -> [f64; 2] {
+        let r = rb.rotation();
+        let (c, s) = (r.cos() as f64, r.sin() as f64);
+        [c * b.com[0] - s * b.com[1], s * b.com[0] + c * b.com[1]]
+    }
+
+    /// Sets a body's velocity (reference point, world frame). Not validated: a non-finite or absurd
+    /// value is caught by the next [`World::step`] as a blow-up, like any other corrupt state.
+    pub fn set_velocity(&mut self, id: BodyId, v: Twist) -> Result<(), SimError> {
+        let b = self.body(id)?;
+        let rb = &self.physics.bodies[b.handle];
+        let d = self.com_offset_world(b, rb);
+        let lin = [v.vx - v.omega * d[1], v.vy + v.omega * d[0]];
+        let h = b.handle;
+        let rb = &mut self.physics.bodies[h];
+        rb.set_linvel(v32(lin), true);
+        rb.set_angvel(v.omega as f32, true);
+        Ok(())
+    }
+
+    /// Teleports a body (pose of its reference point). Its held friction impulses are forgotten.
+    pub fn set_pose(&mut self, id: BodyId, pose: Pose) -> Result<(), SimError> {
+        check_pose(pose)?;
+        let b = self.body(id)?;
+        let h = b.handle;
+        self.physics.bodies[h]
+            .set_position(RPose::new(v32([pose.x, pose.y]), pose.theta as f32), true);
+        let r = *self.physics.bodies[h].rotation();
+        let b = self.body_mut(id)?;
+        b.last_rot = [r.cos() as f64, r.sin() as f64];
+        if let Some(f) = b.friction.as_mut() {
+            f.forget_held_impulses();
+        }
+        Ok(())
+    }
+
+    /// Sets a persistent external force (N, world frame, acting at the centre of mass) and torque
+    /// (N·m) on an object. It is folded into the floor-friction solve, so a load inside the limit
+    /// surface is held exactly. Not validated here: non-finite values are caught by `step`.
+    pub fn set_external_force(
+        &mut self,
+        id: BodyId,
+        force: [f64; 2],
+        torque: f64,
+    ) -> Result<(), SimError> {
+        let b = self.body_mut(id)?;
+        if b.kind != BodyKind::Object {
+            return Err(SimError::WrongKind {
+                body: id,
+                expected: "object",
+            });
+        }
+        b.force = force;
+        b.torque = torque;
+        Ok(())
+    }
+
+    /// The floor friction of an object (support, coefficient, limits).
+    pub fn floor_friction(&self, id: BodyId) -> Result<&FloorFriction, SimError> {
+        self.body(id)?.friction.as_ref().ok_or(SimError::WrongKind {
+            body: id,
+            expected: "object",
+        })
+    }
+
+    /// Changes an object's nominal centre-of-friction offset (metres from its footprint centroid).
+    pub fn set_cof_offset(&mut self, id: BodyId, offset: [f64; 2]) -> Result<(), SimError> {
+        let b = self.body_mut(id)?;
+        let f = b.friction.as_mut().ok_or(SimError::WrongKind {
+            body: id,
+            expected: "object",
+        })?;
+        f.set_offset(offset).map_err(|r| invalid("cof_offset", r))
+    }
+
+    /// The centre of friction of an object, world frame.
+    pub fn centre_of_friction(&self, id: BodyId) -> Result<[f64; 2], SimError> {
+        let c = self.floor_friction(id)?.support().centre_of_friction();
+        self.to_world(id, c)
+    }
+
+    /// The centre of mass of a body, world frame.
+    pub fn centre_of_mass(&self, id: BodyId) -> Result<[f64; 2], SimError> {
+        let c = self.body(id)?.com;
+        self.to_world(id, c)
+    }
+
+    /// Mass (kg) and rotational inertia about the centre of mass (kg·m²) of an object.
+    pub fn mass_properties(&self, id: BodyId) -> Result<(f64, f64), SimError> {
+        let b = self.body(id)?;
+        Ok((b.mass, b.inertia))
+    }
+
+    /// A point given in a body's frame, in world coordinates.
+    pub fn to_world(&self, id: BodyId, p: [f64; 2]) -> Result<[f64; 2], SimError> {
+        let rb = &self.physics.bodies[self.body(id)?.handle];
+        let t = rb.translation();
+        let r = rb.rotation();
+        let (c, s) = (r.cos() as f64, r.sin() as f64);
+        Ok([
+            t.x as f64 + c * p[0] - s * p[1],
+            t.y as f64 + s * p[0] + c * p[1],
+        ])
+    }
+
+    /// The regime the floor-friction solve used on an object in the last step.
+    pub fn friction_regime(&self, id: BodyId) -> Result<FrictionRegime, SimError> {
+        Ok(self.floor_friction(id)?.last_regime())
+    }
+
+    /// Read-only access to the underlying rapier world (contacts, queries).
+    pub fn rapier(&self) -> &PhysicsWorld {
+        &self.physics
+    }
+
+    /// The first corrupt body state, if any.
+    fn check_state(&self, include_forces: bool) -> Option<BlowUp> {
+        for (i, b) in self.bodies.iter().enumerate() {
+            let rb = &self.physics.bodies[b.handle];
+            let fail = |cause| {
+                Some(BlowUp {
+                    body: BodyId(i),
+                    name: b.name.clone(),
+                    step: self.steps,
+                    cause,
+                })
+            };
+            let t = rb.translation();
+            let r = rb.rotation();
+            let v = rb.linvel();
+            let w = rb.angvel();
+            if !(t.x.is_finite() && t.y.is_finite()) {
+                return fail(BlowUpCause::NonFinite {
+                    quantity: "position",
+                });
+            }
+            if !(r.cos().is_finite() && r.sin().is_finite()) {
+                return fail(BlowUpCause::NonFinite {
+                    quantity: "rotation",
+                });
+            }
+            if !(v.x.is_finite() && v.y.is_finite()) {
+                return fail(BlowUpCause::NonFinite {
+                    quantity: "linear velocity",
+                });
+            }
+            if !w.is_finite() {
+                return fail(BlowUpCause::NonFinite {
+                    quantity: "angular velocity",
+                });
+            }
+            if include_forces
+                && !(b.force[0].is_finite() && b.force[1].is_finite() && b.torque.is_finite())
+            {
+                return fail(BlowUpCause::NonFinite {
+                    quantity: "external force",
+                });
+            }
+            let speed = libm::hypot(v.x as f64, v.y as f64);
+            if speed > self.config.max_speed {
+                return fail(BlowUpCause::RunawaySpeed {
+                    speed,
+                    limit: self.config.max_speed,
+                });
+            }
+            let spin = (w as f64).abs();
+            if spin > self.config.max_angular_speed {
+                return fail(BlowUpCause::RunawaySpin {
+                    spin,
+                    limit: self.config.max_angular_speed,
+                });
+            }
+            if !rb.is_enabled() && b.kind != BodyKind::Wall {
+                return fail(BlowUpCause::Quarantined);
+            }
+        }
+        None
+    }
+
+    /// Advances the world by one physics step.
+    ///
+    /// Order: blow-up check → floor friction for every object (insertion order) → rapier's step
+    /// (contacts, integration) → blow-up check → bookkeeping. After a blow-up the world keeps
+    /// returning the same error: it never continues from a corrupt state.
+    pub fn step(&mut self) -> Result<(), SimError> {
+        if let Some(b) = &self.poisoned {
+            return Err(SimError::BlowUp(b.clone()));
+        }
+        if let Some(b) = self.check_state(true) {
+            self.poisoned = Some(b.clone());
+            return Err(SimError::BlowUp(b));
+        }
+        let dt = self.dt;
+        let g = self.config.gravity;
+        let params = self.config.friction;
+        for b in self.bodies.iter_mut() {
+            let Some(fr) = b.friction.as_mut() else {
+                continue;
+            };
+            fr.advance_drift(dt);
+            let rb = &mut self.physics.bodies[b.handle];
+            let r = rb.rotation();
+            let (c, s) = (r.cos() as f64, r.sin() as f64);
+            let v = rb.linvel();
+            let (vx, vy, w) = (v.x as f64, v.y as f64, rb.angvel() as f64);
+            // Body frame: rotate world vectors by −θ.
+            let to_body = |x: f64, y: f64| [c * x + s * y, -s * x + c * y];
+            let lin = to_body(vx, vy);
+            let v_n = [lin[0], lin[1], w];
+            let fb = to_body(b.force[0], b.force[1]);
+            let v_star = [
+                v_n[0] + dt * fb[0] / b.mass,
+                v_n[1] + dt * fb[1] / b.mass,
+                v_n[2] + dt * b.torque / b.inertia,
+            ];
+            let out = fr.solve(v_n, v_star, dt, g, &params);
+            if out != v_n {
+                let wl = [c * out[0] - s * out[1], s * out[0] + c * out[1]];
+                rb.set_linvel(v32(wl), true);
+                rb.set_angvel(out[2] as f32, true);
+            }
+        }
+        self.physics.step();
+        self.steps += 1;
+        self.time = self.steps as f64 * dt;
+        let quarantined = self.physics.quarantine().bodies().first().copied();
+        if let Some(h) = quarantined {
+            let i = self.bodies.iter().position(|b| b.handle == h).unwrap_or(0);
+            let b = BlowUp {
+                body: BodyId(i),
+                name: self.bodies[i].name.clone(),
+                step: self.steps,
+                cause: BlowUpCause::Quarantined,
+            };
+            self.poisoned = Some(b.clone());
+            return Err(SimError::BlowUp(b));
+        }
+        if let Some(b) = self.check_state(false) {
+            self.poisoned = Some(b.clone());
+            return Err(SimError::BlowUp(b));
+        }
+        for b in self.bodies.iter_mut() {
+            let r = self.physics.bodies[b.handle].rotation();
+            let now = [r.cos() as f64, r.sin() as f64];
+            let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
+            // Relative rotation since the last step, always small, so atan2 is unambiguous.
+            b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
+            b.last_rot = now;
+        }
+        Ok(())
+    }
+
+    /// Steps `n` times, stopping at the first error.
+    pub fn step_n(&mut self, n: u64) -> Result<(), SimError> {
+        for _ in 0..n {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    /// Steps for (the nearest whole number of steps to) `seconds` of simulated time.
+    pub fn run_for(&mut self, seconds: f64) -> Result<(), SimError> {
+        finite_nonneg("seconds", seconds)?;
+        let n = libm::round(seconds / self.dt) as u64;
+        self.step_n(n)
+    }
+
+    /// A 64-bit FNV-1a hash of the world state: step count, then for every body in insertion
+    /// order the raw bits of its position, rotation (cos, sin), linear and angular velocity and
+    /// unwrapped rotation, plus each object's friction state (pressure weights, warm-start
+    /// impulses, drift stream). Equal hashes ⇔ (with overwhelming probability) identical bits.
+    pub fn state_hash(&self) -> u64 {
+        let mut h = Fnv1a::new();
+        h.u64(self.steps);
+        for b in &self.bodies {
+            let rb = &self.physics.bodies[b.handle];
+            let t = rb.translation();
+            let r = rb.rotation();
+            let v = rb.linvel();
+            for x in [t.x, t.y, r.cos(), r.sin(), v.x, v.y, rb.angvel()] {
+                h.u64(x.to_bits() as u64);
+            }
+            h.u64(b.turned.to_bits());
+            if let Some(f) = &b.friction {
+                for w in f.support().weights() {
+                    h.u64(w.to_bits());
+                }
+                for l in f.warm_impulses() {
+                    h.u64(l[0].to_bits());
+                    h.u64(l[1].to_bits());
+                }
+                h.u64(f.drift_state().unwrap_or(0));
+            }
+        }
+        h.finish()
+    }
+}
+
+fn check_pose(p: Pose) -> Result<(), SimError> {
+    if p.x.is_finite() && p.y.is_finite() && p.theta.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid("pose", "must be finite"))
+    }
+}
+
+/// 64-bit FNV-1a over little-endian bytes.
+struct Fnv1a(u64);
+
+impl Fnv1a {
+    fn new() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+    fn u64(&mut self, x: u64) {
+        for byte in x.to_le_bytes() {
+            self.0 ^= byte as u64;
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
