@@ -3,65 +3,29 @@
 //! action, all behind the write-through cache. After criterion's estimate it prints the median and
 //! p99 of 200,000 single ticks timed one by one (see BENCHMARKS.md).
 
-use std::cell::Cell;
 use std::hint::black_box;
 use std::pin::pin;
 use std::time::Instant;
 
 use criterion::Criterion;
-use mobot_core::bus::{BumperMask, Color};
 use mobot_core::mock::MockBus;
-use mobot_core::units::{ButtonId, LedId, Seconds, SonarId};
-use mobot_core::{or, MotionStatus, Robot, Tasks};
+use mobot_core::testing::Workload;
+use mobot_core::{Robot, Tasks};
 
-/// Changes the mock's sensors as a world would, so every predicate and the button do real work.
-fn world_step(robot: &Robot<MockBus>, tick: u32) {
-    robot.with_bus(|b| {
-        let m = b.inner_mut();
-        m.advance(Seconds(0.01));
-        m.bumpers = if tick % 97 < 3 { BumperMask(1 << 3) } else { BumperMask::NONE };
-        m.sonar[2] = Some(if tick % 131 < 2 { 250.0 } else { 2000.0 });
-        m.buttons = u32::from(tick % 500 < 5);
-    });
-}
-
-/// Builds the robot's three tasks and hands a tick function to `f`.
+/// Builds the robot's three tasks (the standard workload) and hands a tick function to `f`.
 fn with_core(f: impl FnOnce(&Robot<MockBus>, &mut dyn FnMut(u32))) {
     let robot = Robot::new(MockBus::new());
-    let r = &robot;
-    let bumpers = Cell::new(BumperMask::NONE);
-    let mut program = pin!(async {
-        loop {
-            let until = or(
-                |_: &MotionStatus| !bumpers.get().is_empty(),
-                or(
-                    |_: &MotionStatus| r.read_sonar(SonarId(2)).ok().flatten().is_some_and(|d| d.0 < 300.0),
-                    |s: &MotionStatus| s.distance > 200.0,
-                ),
-            );
-            r.translate().vel(400.0).until(until).await?;
-        }
-        #[allow(unreachable_code)]
-        Ok::<(), mobot_core::MotionError<core::convert::Infallible>>(())
-    });
-    let mut poller = pin!(async {
-        loop {
-            bumpers.set(r.read_bumpers()?);
-            r.next_tick().await;
-        }
-        #[allow(unreachable_code)]
-        Ok::<(), core::convert::Infallible>(())
-    });
-    let mut action = pin!(r.set_button_action(ButtonId(0), || async {
-        r.set_led(LedId(1), Color::Green)?;
-        r.sleep(Seconds(0.05)).await
-    }));
+    let work = Workload::default();
+    let mut program = pin!(work.program(&robot));
+    let mut poller = pin!(work.poller(&robot));
+    let mut action = pin!(work.action(&robot));
     let mut tasks: Tasks<'_, 3> = Tasks::new();
     tasks.spawn(program.as_mut()).expect("capacity 3");
     tasks.spawn(poller.as_mut()).expect("capacity 3");
     tasks.spawn(action.as_mut()).expect("capacity 3");
+    let r = &robot;
     let mut tick = |n: u32| {
-        world_step(r, n);
+        Workload::world_step(r, n);
         black_box(tasks.tick());
         while r.pop_event().is_some() {}
     };
@@ -84,7 +48,7 @@ fn criterion_benches(c: &mut Criterion) {
         c.bench_function("core_tick/mock_world_only", |b| {
             b.iter(|| {
                 n = n.wrapping_add(1);
-                world_step(r, n)
+                Workload::world_step(r, n)
             })
         });
     });
@@ -131,5 +95,8 @@ fn main() {
     let mut c = Criterion::default().configure_from_args();
     criterion_benches(&mut c);
     c.final_summary();
-    percentiles();
+    // `cargo bench` passes --bench; `cargo test --benches` (one quick run each) does not.
+    if std::env::args().any(|a| a == "--bench") {
+        percentiles();
+    }
 }

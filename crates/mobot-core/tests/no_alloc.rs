@@ -5,10 +5,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::pin::pin;
 
-use mobot_core::bus::{BumperMask, Color};
 use mobot_core::mock::MockBus;
-use mobot_core::units::{ButtonId, LedId, Seconds, SonarId};
-use mobot_core::{or, MotionStatus, Robot, Tasks};
+use mobot_core::testing::Workload;
+use mobot_core::{Robot, Tasks};
 
 struct Counting;
 
@@ -59,42 +58,10 @@ fn the_counter_sees_allocations() {
 #[test]
 fn a_hundred_thousand_ticks_allocate_nothing() {
     let robot = Robot::new(MockBus::new());
-    let bumpers = Cell::new(BumperMask::NONE);
-    let (motions, presses) = (Cell::new(0u32), Cell::new(0u32));
-    let r = &robot;
-
-    // Task 1, the program: push until the bumpers touch, sonar 2 sees something near, or 200 mm.
-    let mut program = pin!(async {
-        loop {
-            let until = or(
-                |_: &MotionStatus| !bumpers.get().is_empty(),
-                or(
-                    |_: &MotionStatus| r.read_sonar(SonarId(2)).ok().flatten().is_some_and(|d| d.0 < 300.0),
-                    |s: &MotionStatus| s.distance > 200.0,
-                ),
-            );
-            let _ = r.translate().vel(400.0).until(until).await?;
-            motions.set(motions.get() + 1);
-        }
-        #[allow(unreachable_code)]
-        Ok::<(), mobot_core::MotionError<core::convert::Infallible>>(())
-    });
-    // Task 2, the bumper poller.
-    let mut poller = pin!(async {
-        loop {
-            bumpers.set(r.read_bumpers()?);
-            r.next_tick().await;
-        }
-        #[allow(unreachable_code)]
-        Ok::<(), core::convert::Infallible>(())
-    });
-    // Task 3, a button action.
-    let mut action = pin!(r.set_button_action(ButtonId(0), || async {
-        presses.set(presses.get() + 1);
-        r.set_led(LedId(1), Color::Green)?;
-        r.sleep(Seconds(0.05)).await
-    }));
-
+    let work = Workload::default();
+    let mut program = pin!(work.program(&robot));
+    let mut poller = pin!(work.poller(&robot));
+    let mut action = pin!(work.action(&robot));
     let mut tasks: Tasks<'_, 3> = Tasks::new();
     tasks.spawn(program.as_mut()).unwrap();
     tasks.spawn(poller.as_mut()).unwrap();
@@ -102,21 +69,15 @@ fn a_hundred_thousand_ticks_allocate_nothing() {
 
     let n = allocations_in(|| {
         for tick in 0..100_000u32 {
-            robot.with_bus(|b| {
-                let m = b.inner_mut();
-                m.advance(Seconds(0.01));
-                m.bumpers = if tick % 97 < 3 { BumperMask(1 << 3) } else { BumperMask::NONE };
-                m.sonar[2] = Some(if tick % 131 < 2 { 250.0 } else { 2000.0 });
-                m.buttons = u32::from(tick % 500 < 5);
-            });
+            Workload::world_step(&robot, tick);
             tasks.tick();
             while robot.pop_event().is_some() {}
         }
     });
     assert_eq!(n, 0, "the core allocated {n} times");
     // And it did the work: many motions ended by each predicate, the button acted.
-    assert!(motions.get() > 1000, "{} motions", motions.get());
-    assert!(presses.get() >= 150, "{} presses", presses.get());
+    assert!(work.motions.get() > 1000, "{} motions", work.motions.get());
+    assert!(work.presses.get() >= 150, "{} presses", work.presses.get());
     assert_eq!(tasks.running(), 3);
     let stats = robot.bus_stats();
     assert!(stats.writes_skipped > stats.writes_sent * 100, "{stats:?}");
