@@ -132,13 +132,20 @@ impl<B: Wheelbase> Cache<B> {
     pub fn check_reset(&mut self) -> Result<bool, B::Error> {
         let now = self.inner.reset_count()?;
         self.stats.reads += 1;
-        match self.resets_seen.replace(now) {
+        match self.resets_seen {
             Some(from) if from != now => {
+                // The new count is recorded only once the write-out succeeded, so a failed one is
+                // retried at the next look.
                 let written = self.write_out()?;
+                self.resets_seen = Some(now);
                 self.last_write_out = Some(WriteOutReport { reason: WriteOut::ModuleReset { from, to: now }, written });
                 Ok(true)
             }
-            _ => Ok(false),
+            Some(_) => Ok(false),
+            None => {
+                self.resets_seen = Some(now);
+                Ok(false)
+            }
         }
     }
 

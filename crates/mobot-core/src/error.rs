@@ -14,6 +14,8 @@ pub enum Problem {
     /// Zero or negative where only a positive value makes sense (a speed, an acceleration, a
     /// torque limit: a zero torque limit would stall at once).
     NotPositive,
+    /// Negative where zero is the least (a sleep's duration).
+    Negative,
     /// Not +1 or −1 (`'dir`).
     NotADirection,
 }
@@ -34,6 +36,7 @@ impl fmt::Display for ArgError {
         let want = match self.problem {
             Problem::NotFinite => "a finite number",
             Problem::NotPositive => "positive",
+            Problem::Negative => "zero or more",
             Problem::NotADirection => "1 or -1",
         };
         write!(f, "`{}` must be {}, got {}", self.name, want, self.value)
@@ -66,7 +69,7 @@ pub(crate) fn finite(name: &'static str, value: f32) -> Result<f32, ArgError> {
     if value.is_finite() { Ok(value) } else { Err(ArgError { name, problem: Problem::NotFinite, value }) }
 }
 
-/// Why a motion did not end with a result.
+/// Why a motion (or a sleep) did not end with a result.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MotionError<E> {
     /// An argument was rejected before anything moved.
@@ -74,15 +77,33 @@ pub enum MotionError<E> {
     /// The impediment detector fired and the handler raised it (section 6.3, Figure 17 Example
     /// 2: "Error: Impediment translate"). The motors were stopped; the status is the debugger's.
     Impediment(MotionStatus),
+    /// The wheelbase reset during the motion (footnote 10) and forgot it: the cache wrote every
+    /// parameter back, but the motion did not complete. The status is the last one read.
+    ModuleReset(MotionStatus),
     /// Another motion already drives this axis.
     AxisBusy(Axis),
-    /// The bus failed.
+    /// The bus failed. The motion's axis was told to stop (best effort).
     Bus(E),
 }
 
-impl<E> From<ArgError> for MotionError<E> {
-    fn from(e: ArgError) -> Self {
-        MotionError::Arg(e)
+/// A bus error inside a robot program converts with `?`, so one program can mix sensor reads and
+/// motions.
+impl<E> From<E> for MotionError<E> {
+    fn from(e: E) -> Self {
+        MotionError::Bus(e)
+    }
+}
+
+impl<E> MotionError<E> {
+    /// The same error with the bus error mapped by `f` (e.g. to its kind).
+    pub fn map_bus<F>(self, f: impl FnOnce(E) -> F) -> MotionError<F> {
+        match self {
+            MotionError::Arg(a) => MotionError::Arg(a),
+            MotionError::Impediment(s) => MotionError::Impediment(s),
+            MotionError::ModuleReset(s) => MotionError::ModuleReset(s),
+            MotionError::AxisBusy(a) => MotionError::AxisBusy(a),
+            MotionError::Bus(e) => MotionError::Bus(f(e)),
+        }
     }
 }
 
@@ -97,6 +118,13 @@ impl<E: fmt::Debug> fmt::Display for MotionError<E> {
                 s.distance,
                 s.motion.unit(),
                 s.time.0
+            ),
+            MotionError::ModuleReset(s) => write!(
+                f,
+                "the wheelbase reset during {} after {:.1} {}; its parameters were written back",
+                s.motion.name(),
+                s.distance,
+                s.motion.unit()
             ),
             MotionError::AxisBusy(axis) => write!(f, "the {axis:?} axis is already driven by another motion"),
             MotionError::Bus(e) => write!(f, "bus error: {e:?}"),

@@ -182,8 +182,8 @@ impl<const N: usize> Default for EventQueue<N> {
     }
 }
 
-/// Derives collisions: an impediment within `window` of a positive contact change, while that
-/// contact still holds, is a collision; any other impediment is just an impediment.
+/// Derives collisions: an impediment within `window` of a positive contact change, with no contact
+/// broken since, is a collision; any other impediment is just an impediment.
 #[derive(Clone, Copy, Debug)]
 pub struct CollisionDetector {
     window: Seconds,
@@ -204,11 +204,9 @@ impl CollisionDetector {
             return None;
         }
         self.contacts = after;
-        if after > before {
-            self.last_positive = Some(at);
-        } else if after == 0 {
-            self.last_positive = None;
-        }
+        // A broken contact may be the one that was made last: after any break, no contact is
+        // taken as the cause of a later impediment until a new one is made.
+        self.last_positive = if after > before { Some(at) } else { None };
         Some(Event::ContactChange { at, before, after })
     }
 

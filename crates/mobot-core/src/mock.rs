@@ -137,8 +137,11 @@ impl MockBus {
         }
     }
 
-    /// Advances time by `dt` and moves the axes.
+    /// Advances time by `dt` and moves the axes. A NaN or negative `dt` is ignored.
     pub fn advance(&mut self, dt: Seconds) {
+        if !dt.0.is_finite() || dt.0 < 0.0 {
+            return;
+        }
         self.now = self.now + dt;
         for axis in Axis::ALL {
             let speed = self.params[Param::new(axis, ParamKind::Speed).index()].unwrap_or(0.0);
@@ -162,7 +165,8 @@ fn step_axis(a: &mut MockAxis, speed: f32, accel: f32, dt: f32) {
         Some(Drive::Distance(target)) => {
             let remaining = target - a.position;
             let braking = sqrt(2.0 * accel * remaining.abs());
-            remaining.signum() * speed.min(braking).max(accel * dt)
+            // Never faster than the speed; the braking floor keeps the last step from stalling.
+            remaining.signum() * speed.min(braking.max(accel * dt))
         }
     };
     let dv = (desired - a.velocity).clamp(-accel * dt, accel * dt);
@@ -304,5 +308,162 @@ pub fn direction_of(drive: Drive) -> Option<Direction> {
         Drive::Distance(d) if d < 0.0 => Some(Direction::Reverse),
         Drive::Distance(_) => Some(Direction::Forward),
         Drive::Compliant => None,
+    }
+}
+
+/// A bus call that [`FaultyBus`] can make fail.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    /// `write_param`.
+    WriteParam,
+    /// `start`.
+    Start,
+    /// `stop`.
+    Stop,
+    /// `status`.
+    Status,
+    /// `reset_count`.
+    ResetCount,
+    /// `read_bumpers`.
+    ReadBumpers,
+    /// `read_sonar`.
+    ReadSonar,
+    /// `odometry`.
+    Odometry,
+    /// `is_pressed`.
+    IsPressed,
+    /// `set_led`.
+    SetLed,
+    /// `now`.
+    Now,
+}
+
+/// A bus that fails on demand: wraps another (usually the [`MockBus`]) and makes the next call
+/// of a chosen kind fail with a chosen [`ErrorKind`](crate::bus::ErrorKind), as a real robot's
+/// serial link times out. Its error type is `ErrorKind` itself.
+#[derive(Clone, Debug)]
+pub struct FaultyBus<B> {
+    /// The bus behind.
+    pub inner: B,
+    fault: Option<(Call, crate::bus::ErrorKind)>,
+}
+
+impl<B> FaultyBus<B> {
+    /// A bus that fails nothing yet.
+    pub const fn new(inner: B) -> Self {
+        FaultyBus { inner, fault: None }
+    }
+
+    /// Makes the next `call` fail with `kind` (once).
+    pub fn fail_next(&mut self, call: Call, kind: crate::bus::ErrorKind) {
+        self.fault = Some((call, kind));
+    }
+
+    /// Whether the armed fault has not fired yet.
+    pub fn armed(&self) -> bool {
+        self.fault.is_some()
+    }
+
+    fn check(&mut self, call: Call) -> Result<(), crate::bus::ErrorKind> {
+        match self.fault {
+            Some((c, kind)) if c == call => {
+                self.fault = None;
+                Err(kind)
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+use crate::bus::{Error as BusError, ErrorKind};
+
+fn kind<E: BusError>(e: E) -> ErrorKind {
+    e.kind()
+}
+
+impl<B> ErrorType for FaultyBus<B> {
+    type Error = ErrorKind;
+}
+
+impl<B: Wheelbase> Wheelbase for FaultyBus<B> {
+    fn write_param(&mut self, param: Param, value: f32) -> Result<(), ErrorKind> {
+        self.check(Call::WriteParam)?;
+        self.inner.write_param(param, value).map_err(kind)
+    }
+    fn start(&mut self, axis: Axis, drive: Drive) -> Result<(), ErrorKind> {
+        self.check(Call::Start)?;
+        self.inner.start(axis, drive).map_err(kind)
+    }
+    fn stop(&mut self, axis: Axis) -> Result<(), ErrorKind> {
+        self.check(Call::Stop)?;
+        self.inner.stop(axis).map_err(kind)
+    }
+    fn status(&mut self, axis: Axis) -> Result<AxisStatus, ErrorKind> {
+        self.check(Call::Status)?;
+        self.inner.status(axis).map_err(kind)
+    }
+    fn reset_count(&mut self) -> Result<u32, ErrorKind> {
+        self.check(Call::ResetCount)?;
+        self.inner.reset_count().map_err(kind)
+    }
+}
+
+impl<B: BumperRing> BumperRing for FaultyBus<B> {
+    fn switch_count(&self) -> u8 {
+        self.inner.switch_count()
+    }
+    fn switch_bearing(&self, id: SwitchId) -> Degrees {
+        self.inner.switch_bearing(id)
+    }
+    fn read_bumpers(&mut self) -> Result<BumperMask, ErrorKind> {
+        self.check(Call::ReadBumpers)?;
+        self.inner.read_bumpers().map_err(kind)
+    }
+}
+
+impl<B: SonarRing> SonarRing for FaultyBus<B> {
+    fn sonar_count(&self) -> u8 {
+        self.inner.sonar_count()
+    }
+    fn sonar_bearing(&self, id: SonarId) -> Degrees {
+        self.inner.sonar_bearing(id)
+    }
+    fn read_sonar(&mut self, id: SonarId) -> Result<Option<Millimetres>, ErrorKind> {
+        self.check(Call::ReadSonar)?;
+        self.inner.read_sonar(id).map_err(kind)
+    }
+}
+
+impl<B: Odometry> Odometry for FaultyBus<B> {
+    fn odometry(&mut self) -> Result<Pose, ErrorKind> {
+        self.check(Call::Odometry)?;
+        self.inner.odometry().map_err(kind)
+    }
+}
+
+impl<B: Buttons> Buttons for FaultyBus<B> {
+    fn button_count(&self) -> u8 {
+        self.inner.button_count()
+    }
+    fn is_pressed(&mut self, id: ButtonId) -> Result<bool, ErrorKind> {
+        self.check(Call::IsPressed)?;
+        self.inner.is_pressed(id).map_err(kind)
+    }
+}
+
+impl<B: Leds> Leds for FaultyBus<B> {
+    fn led_count(&self) -> u8 {
+        self.inner.led_count()
+    }
+    fn set_led(&mut self, id: LedId, color: Color) -> Result<(), ErrorKind> {
+        self.check(Call::SetLed)?;
+        self.inner.set_led(id, color).map_err(kind)
+    }
+}
+
+impl<B: Clock> Clock for FaultyBus<B> {
+    fn now(&mut self) -> Result<Instant, ErrorKind> {
+        self.check(Call::Now)?;
+        self.inner.now().map_err(kind)
     }
 }

@@ -44,11 +44,6 @@ impl Sub for Instant {
     }
 }
 
-/// A motor torque limit in the report's "obscure units" (Figure 14: default 180). It is also the
-/// stall threshold of the impediment detector (footnote 9).
-#[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
-pub struct Torque(pub f32);
-
 macro_rules! id {
     ($(#[$doc:meta])* $name:ident) => {
         $(#[$doc])*

@@ -45,6 +45,8 @@ fn bad_speeds_accelerations_and_torques_are_rejected_by_name() {
         let r = robot();
         assert_rejected(&r, r.rotate().vel(value), "rotate_vel", problem);
         let r = robot();
+        assert_rejected(&r, r.rotate().accel(value), "rotate_accel", problem);
+        let r = robot();
         assert_rejected(&r, r.rotate().torque(value), "rotate_torque", problem);
     }
 }
@@ -109,4 +111,17 @@ fn figure_14_defaults() {
     let (_, out) = finish(&r, pin!(r.translate().by(50.0)), 1000).unwrap();
     assert_eq!(out, Ok(mobot_core::Outcome::Completed));
     assert_eq!(mock(&r, |m| m.axis(mobot_core::bus::Axis::Translation).position), -50.0, "'dir -1 reverses");
+}
+
+#[test]
+fn a_bad_sleep_is_an_error_and_a_zero_sleep_still_yields() {
+    for (d, problem) in [(f32::NAN, Problem::NotFinite), (f32::INFINITY, Problem::NotFinite), (-0.5, Problem::Negative)] {
+        let r = robot();
+        let (tick, out) = finish(&r, pin!(r.sleep(mobot_core::units::Seconds(d))), 10).unwrap();
+        assert_eq!(tick, 0);
+        assert!(matches!(out, Err(MotionError::Arg(ArgError { name: "seconds", problem: p, .. })) if p == problem), "{d}: {out:?}");
+    }
+    let r = robot();
+    let (tick, out) = finish(&r, pin!(r.sleep(mobot_core::units::Seconds(0.0))), 10).unwrap();
+    assert_eq!((tick, out), (1, Ok(())), "a zero sleep ends at the next tick, not in the same one");
 }

@@ -88,9 +88,9 @@ fn after_a_module_reset_the_parameters_are_back_before_the_next_motion_starts() 
 }
 
 #[test]
-fn without_reset_detection_the_module_would_not_move() {
-    // The control experiment: skip the reset check by writing to the module behind the cache's
-    // back, and the motion starts with no speed: proof the previous test tests the repair.
+fn the_mock_does_not_move_without_its_parameters() {
+    // What makes the previous test meaningful: started behind the cache's back after a reset,
+    // the module has no speed and stays put, so "it moves" there proves the repair.
     let r = robot();
     let _ = finish(&r, pin!(r.translate().by(5.0)), 100).unwrap();
     mock(&r, |m| m.reset_module());
@@ -126,29 +126,40 @@ fn write_all_forces_every_value_out() {
 
 #[test]
 fn the_cache_is_itself_a_bus_and_transparent() {
-    fn start_and_read<B: Bus>(bus: &mut B) -> f32 {
+    fn push_and_read<B: Bus>(bus: &mut B, advance: impl Fn(&mut B)) -> (f32, f32) {
         bus.write_param(Param::TRANSLATE_SPEED, 250.0).unwrap();
         bus.write_param(Param::TRANSLATE_ACCEL, 1000.0).unwrap();
-        bus.start(Axis::Translation, mobot_core::bus::Drive::Distance(50.0)).unwrap();
-        bus.status(Axis::Translation).unwrap().position
-    }
-    let mut plain = MockBus::new();
-    let mut cached = Cache::new(MockBus::new());
-    assert_eq!(start_and_read(&mut plain), start_and_read(&mut cached));
-    // A robot over a cache over a cache behaves as one over the mock.
-    let stacked = Robot::new(Cache::new(MockBus::new()));
-    let mut m = pin!(stacked.translate().by(200.0));
-    let mut cx = core::task::Context::from_waker(core::task::Waker::noop());
-    let mut ticks = 0;
-    loop {
-        if let core::task::Poll::Ready(out) = m.as_mut().poll(&mut cx) {
-            assert_eq!(out, Ok(Outcome::Completed));
-            break;
+        bus.start(Axis::Translation, mobot_core::bus::Drive::Distance(500.0)).unwrap();
+        for _ in 0..50 {
+            advance(bus);
         }
-        stacked.with_bus(|b| b.inner_mut().inner_mut().advance(common::DT));
-        ticks += 1;
-        assert!(ticks < 1000);
+        let s = bus.status(Axis::Translation).unwrap();
+        (s.position, s.velocity)
     }
+    let plain = push_and_read(&mut MockBus::new(), |b| b.advance(common::DT));
+    let cached = push_and_read(&mut Cache::new(MockBus::new()), |b| b.inner_mut().advance(common::DT));
+    assert!(plain.0 > 50.0, "it moved: {plain:?}");
+    assert_eq!(plain, cached, "a bus and the same bus behind a cache behave alike");
+
+    // A robot over a cache over the mock (two caches in a row) runs a motion exactly as a robot
+    // over the mock.
+    fn ticks_to_finish<B: Bus>(r: &Robot<B>, advance: impl Fn(&Robot<B>)) -> u32 {
+        let mut m = pin!(r.translate().by(200.0));
+        let mut cx = core::task::Context::from_waker(core::task::Waker::noop());
+        for tick in 0..1000 {
+            if tick > 0 {
+                advance(r);
+            }
+            if let core::task::Poll::Ready(out) = m.as_mut().poll(&mut cx) {
+                assert!(matches!(out, Ok(Outcome::Completed)));
+                return tick;
+            }
+        }
+        panic!("did not finish");
+    }
+    let single = ticks_to_finish(&robot(), common::advance);
+    let stacked = ticks_to_finish(&Robot::new(Cache::new(MockBus::new())), |r| r.with_bus(|b| b.inner_mut().inner_mut().advance(common::DT)));
+    assert_eq!(single, stacked);
     // Removing the cache gives the bus back.
     let bus = Cache::new(MockBus::new()).into_inner();
     assert_eq!(bus.starts(), 0);

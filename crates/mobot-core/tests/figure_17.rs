@@ -45,9 +45,8 @@ fn example_2_an_impediment_stops_the_motors_and_raises_with_the_status() {
     assert!(status.stalled);
     assert!(status.time.0 > 0.9 && status.time.0 < 1.1, "status carries the time, {:?}", status.time);
     assert!(status.distance > 0.0);
-    let (drive_after, stops) = mock(&r, |m| (m.axis(Axis::Translation).drive, m.stops()));
-    assert_eq!(drive_after, None, "motors stopped");
-    assert!(stops >= 1, "the handler sent stop");
+    // The mock's stall already halted the axis; what matters is that the handler sent stop.
+    assert_eq!(mock(&r, |m| m.stops()), 1, "the default handler stopped the motors");
     assert_eq!(impediments_logged(&r), 1);
     // ":a aborts out of the debugger": the robot is usable again at once.
     let (_, again) = finish(&r, pin!(r.translate().by(100.0)), 1000).unwrap();
@@ -59,7 +58,7 @@ fn example_3_tolerated_impediments_return_impediment() {
     let r = robot();
     let (_, out) = drive(&r, pin!(r.tolerate_impediments(r.translate())), 1000, grab_at(50)).unwrap();
     assert_eq!(out, Ok(Outcome::Impediment), "Lily> (tolerate-impediments (translate)) => 'impediment");
-    assert_eq!(mock(&r, |m| m.axis(Axis::Translation).drive), None, "the robot was stopped");
+    assert_eq!(mock(&r, |m| m.stops()), 1, "the impediment handling system stopped the robot");
     // Outside the wrapper the default handler is back.
     let (_, out) = drive(&r, pin!(r.translate()), 1000, grab_at(50)).unwrap();
     assert!(matches!(out, Err(MotionError::Impediment(_))));
@@ -102,7 +101,7 @@ fn the_handler_is_replaceable_and_none_restores_the_default() {
     mock(&r, |m| m.axis_mut(Axis::Translation).blocked_at = Some(420.0));
     let (_, out) = finish(&r, pin!(r.translate()), 1000).unwrap();
     assert_eq!(out, Ok(Outcome::Handled(420)));
-    assert_eq!(mock(&r, |m| m.axis(Axis::Translation).drive), None, "stopped whatever the handler says");
+    assert_eq!(mock(&r, |m| m.stops()), 1, "stopped whatever the handler says");
 
     fn tolerate(_: &mobot_core::MotionStatus) -> Handled {
         Handled::Tolerate

@@ -126,7 +126,7 @@ fn a_signal_hands_a_value_between_tasks() {
     let mut sender = pin!(async {
         r.sleep(Seconds(0.3)).await?;
         sig.signal(7);
-        Ok::<(), core::convert::Infallible>(())
+        Ok::<(), MotionError<core::convert::Infallible>>(())
     });
     let mut receiver = pin!(async { got.set(Some((sig.wait().await, r.now().unwrap()))) });
     let mut tasks: Tasks<'_, 2> = Tasks::new();
@@ -149,7 +149,7 @@ fn a_lock_makes_the_second_task_wait() {
         *g += 1;
         r.sleep(Seconds(0.2)).await?;
         drop(g);
-        Ok::<(), core::convert::Infallible>(())
+        Ok::<(), MotionError<core::convert::Infallible>>(())
     });
     let mut b = pin!(async {
         r.next_tick().await;
@@ -176,26 +176,53 @@ fn a_button_action_runs_its_thunk_as_its_own_task() {
             runs.set(runs.get() + 1);
             r.set_led(LedId(0), Color::Red)?;
             r.sleep(Seconds(0.2)).await?;
-            r.set_led(LedId(0), Color::Off)
+            Ok::<(), MotionError<core::convert::Infallible>>(r.set_led(LedId(0), Color::Off)?)
         }
     }));
     let mut tasks: Tasks<'_, 2> = Tasks::new();
     let prog = tasks.spawn(program.as_mut()).unwrap();
     let act = tasks.spawn(action.as_mut()).unwrap();
     let mut led_at_tick_110 = Color::Off;
-    run(&r, &mut tasks, 600, |t| {
-        match t {
-            100 => mock(&r, |m| m.buttons = 0b10),
-            105 => mock(&r, |m| m.buttons = 0),
-            110 => led_at_tick_110 = mock(&r, |m| m.leds[0]),
-            _ => {}
+    let mut runs_after_first_hold = 0;
+    run(&r, &mut tasks, 600, |t| match t {
+        // Held for 0.6 s, three times as long as the thunk: one press, one run.
+        100 => mock(&r, |m| m.buttons = 0b10),
+        110 => led_at_tick_110 = mock(&r, |m| m.leds[0]),
+        160 => mock(&r, |m| m.buttons = 0),
+        300 => {
+            runs_after_first_hold = runs.get();
+            mock(&r, |m| m.buttons = 0b10)
         }
+        305 => mock(&r, |m| m.buttons = 0),
+        _ => {}
     });
     assert_eq!(led_at_tick_110, Color::Red, "the thunk ran while the program moved");
-    assert_eq!(mock(&r, |m| m.leds[0]), Color::Off, "and finished");
-    assert_eq!(runs.get(), 1, "one press, one run");
+    assert_eq!(runs_after_first_hold, 1, "a held button is one press (edge, not level)");
+    assert_eq!(runs.get(), 2, "the second press ran it again");
+    assert_eq!(mock(&r, |m| m.leds[0]), Color::Off, "and it finished");
     assert_eq!(tasks.state(prog), Some(TaskState::Finished(Ok(()))), "the program was not disturbed");
     assert_eq!(tasks.state(act), Some(TaskState::Running), "the action waits for the next press");
+}
+
+#[test]
+fn a_button_held_when_the_action_is_set_is_not_a_press() {
+    let r = robot();
+    mock(&r, |m| m.buttons = 0b1);
+    let runs = Cell::new(0);
+    let mut action = pin!(r.set_button_action(ButtonId(0), || async { runs.set(runs.get() + 1) }));
+    let mut tasks: Tasks<'_, 1> = Tasks::new();
+    tasks.spawn(action.as_mut()).unwrap();
+    let mut runs_while_held = None;
+    run(&r, &mut tasks, 100, |t| match t {
+        50 => {
+            runs_while_held = Some(runs.get());
+            mock(&r, |m| m.buttons = 0)
+        }
+        60 => mock(&r, |m| m.buttons = 0b1),
+        _ => {}
+    });
+    assert_eq!(runs_while_held, Some(0));
+    assert_eq!(runs.get(), 1, "released and pressed again: a press");
 }
 
 #[test]

@@ -13,8 +13,11 @@ use crate::predicate::Until;
 use crate::robot::Robot;
 use crate::units::Instant;
 
-/// A started motion.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A started motion. It holds its axis until it ends: poll it to its end, or [`cancel`]
+/// it (`Motion` does this when dropped). Not `Clone`, so that one claim has one owner.
+///
+/// [`cancel`]: MotionRun::cancel
+#[derive(Debug, PartialEq)]
 pub struct MotionRun {
     resolved: Resolved,
     termination: Termination,
@@ -27,17 +30,20 @@ impl MotionRun {
     /// Resolves `args` against the robot's defaults, claims the axis, writes the parameters
     /// through the cache and starts the axis. A bad argument fails here and nothing moves.
     pub fn start<B: Bus>(robot: &Robot<B>, args: &MotionArgs, until_given: bool) -> Result<MotionRun, MotionError<B::Error>> {
-        let resolved = args.resolve(&robot.defaults())?;
+        let resolved = args.resolve(&robot.defaults()).map_err(MotionError::Arg)?;
         let axis = resolved.kind.axis();
         if !robot.claim(axis) {
             return Err(MotionError::AxisBusy(axis));
         }
+        // The clock is read before the start, so nothing after `start` can fail and leave the
+        // axis running unowned.
         let started = robot.with_bus(|bus| -> Result<Instant, B::Error> {
+            let at = bus.now()?;
             bus.write_param(Param::new(axis, ParamKind::Speed), resolved.vel)?;
             bus.write_param(Param::new(axis, ParamKind::Accel), resolved.accel)?;
             bus.write_param(Param::new(axis, ParamKind::Torque), resolved.torque)?;
             bus.start(axis, resolved.drive())?;
-            bus.now()
+            Ok(at)
         });
         robot.report_write_out();
         match started {
@@ -68,14 +74,16 @@ impl MotionRun {
         self.active
     }
 
-    /// Reads the motion's status from the bus.
-    pub fn status<B: Bus>(&self, robot: &Robot<B>) -> Result<MotionStatus, B::Error> {
+    /// Reads the motion's status from the bus; also asks whether the wheelbase reset since the
+    /// last look (footnote 10), in which case the cache has already written its values back.
+    fn read_status<B: Bus>(&self, robot: &Robot<B>) -> Result<(MotionStatus, bool), B::Error> {
         let kind = self.resolved.kind;
-        robot.with_bus(|bus| {
+        let read = robot.with_bus(|bus| {
+            let reset = bus.check_reset()?;
             let axis = bus.status(kind.axis())?;
             let bumpers = bus.read_bumpers()?;
             let now = bus.now()?;
-            Ok(MotionStatus {
+            let status = MotionStatus {
                 motion: kind,
                 distance: axis.position,
                 velocity: axis.velocity,
@@ -84,8 +92,11 @@ impl MotionRun {
                 done: axis.done,
                 bumpers,
                 ticks: self.ticks,
-            })
-        })
+            };
+            Ok((status, reset))
+        });
+        robot.report_write_out();
+        read
     }
 
     /// One control tick: reads the status, evaluates the combined predicate (calling `until` with
@@ -94,9 +105,17 @@ impl MotionRun {
         if !self.active {
             return Poll::Pending;
         }
-        let status = match self.status(robot) {
-            Ok(s) => s,
-            Err(e) => return Poll::Ready(self.finish(robot, EndKind::Error, Err(MotionError::Bus(e)))),
+        let status = match self.read_status(robot) {
+            Ok((status, false)) => status,
+            Ok((status, true)) => {
+                let stopped = self.stop_axis(robot);
+                return Poll::Ready(self.finish(robot, EndKind::Error, stopped.and(Err(MotionError::ModuleReset(status)))));
+            }
+            Err(e) => {
+                // Best effort: the bus just failed, but the axis must not run on unowned.
+                let _ = self.stop_axis(robot);
+                return Poll::Ready(self.finish(robot, EndKind::Error, Err(MotionError::Bus(e))));
+            }
         };
         self.ticks = self.ticks.saturating_add(1);
         match self.termination.decide(until, &status) {
@@ -116,34 +135,37 @@ impl MotionRun {
         }
     }
 
+    fn stop_axis<B: Bus>(&self, robot: &Robot<B>) -> Result<(), MotionError<B::Error>> {
+        robot.with_bus(|bus| bus.stop(self.resolved.kind.axis())).map_err(MotionError::Bus)
+    }
+
     fn exit<B: Bus, T>(&mut self, robot: &Robot<B>, end: EndKind, outcome: Outcome<T>) -> MotionResult<T, B::Error> {
         let stopped = match self.resolved.on_exit {
-            super::OnExit::Stop => robot.with_bus(|bus| bus.stop(self.resolved.kind.axis())),
+            super::OnExit::Stop => self.stop_axis(robot),
             super::OnExit::Continue => Ok(()),
         };
-        let result = stopped.map(|()| outcome).map_err(MotionError::Bus);
-        self.finish(robot, end, result)
+        self.finish(robot, end, stopped.map(|()| outcome))
     }
 
     /// The impediment path: stop the axis (always, whatever the handler says), log, and let the
     /// handler (or `tolerate_impediments`) decide the result.
     fn impediment<B: Bus, T>(&mut self, robot: &Robot<B>, status: MotionStatus) -> MotionResult<T, B::Error> {
-        let stopped = robot.with_bus(|bus| bus.stop(self.resolved.kind.axis()));
+        let stopped = self.stop_axis(robot);
         let at = self.started + status.time;
         robot.emit(Event::Impediment { at, status });
-        let result = match (stopped, robot.impediment_policy(&status)) {
-            (Err(e), _) => Err(MotionError::Bus(e)),
-            (Ok(()), Handled::Raise) => Err(MotionError::Impediment(status)),
-            (Ok(()), Handled::Tolerate) => Ok(Outcome::Impediment),
-            (Ok(()), Handled::Value(v)) => Ok(Outcome::Handled(v)),
-        };
+        let result = stopped.and_then(|()| match robot.impediment_policy(&status) {
+            Handled::Raise => Err(MotionError::Impediment(status)),
+            Handled::Tolerate => Ok(Outcome::Impediment),
+            Handled::Value(v) => Ok(Outcome::Handled(v)),
+        });
         self.finish(robot, EndKind::Impediment, result)
     }
 
     fn finish<B: Bus, T>(&mut self, robot: &Robot<B>, end: EndKind, result: Result<T, MotionError<B::Error>>) -> Result<T, MotionError<B::Error>> {
         self.active = false;
         robot.release(self.resolved.kind.axis());
-        let at = robot.with_bus(|bus| bus.now()).unwrap_or(self.started);
+        // The time of the end: the last status's if the clock cannot be read now.
+        let at = robot.now().unwrap_or(self.started);
         robot.emit(Event::MotionEnded { at, motion: self.resolved.kind, end });
         result
     }

@@ -1,5 +1,5 @@
-//! The per-robot task set: fixed capacity `N` chosen at compile time, polled once per tick in
-//! slot order. Overflow is an error, not a panic.
+//! The per-robot task set: fixed capacity `N` (at most 256) chosen at compile time, polled once
+//! per tick in slot order. Overflow is an error, not a panic.
 
 use core::fmt;
 use core::pin::Pin;
@@ -47,10 +47,12 @@ pub struct Tasks<'a, const N: usize> {
 impl<'a, const N: usize> Tasks<'a, N> {
     /// An empty set.
     pub const fn new() -> Self {
+        const { assert!(N <= 256, "a task set holds at most 256 tasks (ids are u8)") };
         Tasks { slots: [const { Slot::Free }; N] }
     }
 
-    /// Adds a task, polled from the next tick on, after those already there.
+    /// Adds a task in the lowest free slot; it is polled from the next tick on, in slot order
+    /// (so after every task spawned before it, unless a slot below was reaped).
     pub fn spawn(&mut self, task: Pin<&'a mut (dyn Task + 'a)>) -> Result<TaskId, Full> {
         let free = self.slots.iter().position(|s| matches!(s, Slot::Free)).ok_or(Full { capacity: N })?;
         self.slots[free] = Slot::Running(task);

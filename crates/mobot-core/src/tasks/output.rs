@@ -35,12 +35,7 @@ impl TaskOutput for Infallible {
 
 impl<T, E: Error> TaskOutput for Result<T, MotionError<E>> {
     fn into_exit(self) -> TaskExit {
-        self.map(|_| ()).map_err(|e| match e {
-            MotionError::Arg(a) => MotionError::Arg(a),
-            MotionError::Impediment(s) => MotionError::Impediment(s),
-            MotionError::AxisBusy(a) => MotionError::AxisBusy(a),
-            MotionError::Bus(b) => MotionError::Bus(b.kind()),
-        })
+        self.map(|_| ()).map_err(|e| e.map_bus(|b| b.kind()))
     }
 }
 
