@@ -10,13 +10,15 @@
 use core::fmt;
 
 use crate::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Drive, ErrorType, Leds, Odometry, Param, Pose,
-    SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Drive, ErrorType, Leds,
+    Odometry, Param, Pose, SonarRing, Wheelbase,
 };
 use crate::units::{ButtonId, Degrees, Instant, LedId, Millimetres, SonarId, SwitchId};
 
 /// How many bus calls went out and how many the cache saved.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+///
+/// Report: section 6.2.2 (the case study of tuning a control library).
 pub struct BusStats {
     /// Parameter writes sent to the module.
     pub writes_sent: u64,
@@ -33,12 +35,18 @@ pub struct Unset(pub Param);
 
 impl fmt::Display for Unset {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cache error: {:?} {:?} has not been set", self.0.axis, self.0.kind)
+        write!(
+            f,
+            "cache error: {:?} {:?} has not been set",
+            self.0.axis, self.0.kind
+        )
     }
 }
 
 /// Why the cache wrote every value out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: Figure 15 (`write-cache`) and footnote 10.
 pub enum WriteOut {
     /// [`Cache::write_all`] was called (Figure 16's `write-wb-state`).
     Forced,
@@ -53,6 +61,8 @@ pub enum WriteOut {
 
 /// A completed write-out: why, and how many values went to the module.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: footnote 10.
 pub struct WriteOutReport {
     /// Why.
     pub reason: WriteOut,
@@ -62,6 +72,8 @@ pub struct WriteOutReport {
 
 /// The write-through cache over a bus `B`.
 #[derive(Debug)]
+///
+/// Report: Figures 15-16.
 pub struct Cache<B> {
     inner: B,
     table: [Option<f32>; Param::COUNT],
@@ -74,7 +86,18 @@ pub struct Cache<B> {
 impl<B> Cache<B> {
     /// An empty, enabled cache in front of `inner`.
     pub const fn new(inner: B) -> Cache<B> {
-        Cache { inner, table: [None; Param::COUNT], enabled: true, stats: BusStats { writes_sent: 0, writes_skipped: 0, reads: 0 }, resets_seen: None, last_write_out: None }
+        Cache {
+            inner,
+            table: [None; Param::COUNT],
+            enabled: true,
+            stats: BusStats {
+                writes_sent: 0,
+                writes_skipped: 0,
+                reads: 0,
+            },
+            resets_seen: None,
+            last_write_out: None,
+        }
     }
 
     /// The bus behind the cache.
@@ -123,7 +146,10 @@ impl<B: Wheelbase> Cache<B> {
     /// Forces every cached value out to the module (Figure 15's `write-cache`).
     pub fn write_all(&mut self) -> Result<u8, B::Error> {
         let written = self.write_out()?;
-        self.last_write_out = Some(WriteOutReport { reason: WriteOut::Forced, written });
+        self.last_write_out = Some(WriteOutReport {
+            reason: WriteOut::Forced,
+            written,
+        });
         Ok(written)
     }
 
@@ -138,7 +164,10 @@ impl<B: Wheelbase> Cache<B> {
                 // retried at the next look.
                 let written = self.write_out()?;
                 self.resets_seen = Some(now);
-                self.last_write_out = Some(WriteOutReport { reason: WriteOut::ModuleReset { from, to: now }, written });
+                self.last_write_out = Some(WriteOutReport {
+                    reason: WriteOut::ModuleReset { from, to: now },
+                    written,
+                });
                 Ok(true)
             }
             Some(_) => Ok(false),

@@ -4,7 +4,7 @@
 use core::str::FromStr;
 
 use crate::bus::{Axis, Direction};
-use crate::error::{finite, positive, ArgError, Problem, UnknownKey};
+use crate::error::{ArgError, Problem, UnknownKey, finite, positive};
 
 /// A key of the defaults table: the keywords of Figure 14 for `translate`, and the same for
 /// `rotate` with a `rotate_` prefix.
@@ -78,7 +78,11 @@ impl DefaultKey {
                 if value == 1.0 || value == -1.0 {
                     Ok(value)
                 } else {
-                    Err(ArgError { name, problem: Problem::NotADirection, value })
+                    Err(ArgError {
+                        name,
+                        problem: Problem::NotADirection,
+                        value,
+                    })
                 }
             }
             _ => positive(name, value),
@@ -89,7 +93,10 @@ impl DefaultKey {
 impl FromStr for DefaultKey {
     type Err = UnknownKey;
     fn from_str(s: &str) -> Result<Self, UnknownKey> {
-        DefaultKey::ALL.into_iter().find(|k| k.name() == s).ok_or(UnknownKey)
+        DefaultKey::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or(UnknownKey)
     }
 }
 
@@ -109,6 +116,8 @@ pub enum Keyword {
 
 /// The defaults a motion on one axis resolves to.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: Figure 14.
 pub struct AxisDefaults {
     /// Speed.
     pub vel: f32,
@@ -122,6 +131,8 @@ pub struct AxisDefaults {
 
 /// The defaults table of one robot.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: section 6.2.1 and Figure 14.
 pub struct Defaults {
     values: [f32; 8],
 }
@@ -130,7 +141,9 @@ impl Defaults {
     /// Figure 14: `'vel` 300 mm/s, `'accel` 225 mm/s², `'dir` 1, `'torque` 180. The report gives
     /// no rotation defaults; ours are 45 °/s and 90 °/s² (a 305 mm disc's rim then moves at
     /// 120 mm/s, below the translation default) with the same direction and torque.
-    pub const FIGURE_14: Defaults = Defaults { values: [300.0, 225.0, 1.0, 180.0, 45.0, 90.0, 1.0, 180.0] };
+    pub const FIGURE_14: Defaults = Defaults {
+        values: [300.0, 225.0, 1.0, 180.0, 45.0, 90.0, 1.0, 180.0],
+    };
 
     /// The value of `key`.
     pub fn get(&self, key: DefaultKey) -> f32 {
@@ -149,7 +162,11 @@ impl Defaults {
         AxisDefaults {
             vel: self.get(DefaultKey::of(axis, Keyword::Vel)),
             accel: self.get(DefaultKey::of(axis, Keyword::Accel)),
-            dir: if dir < 0.0 { Direction::Reverse } else { Direction::Forward },
+            dir: if dir < 0.0 {
+                Direction::Reverse
+            } else {
+                Direction::Forward
+            },
             torque: self.get(DefaultKey::of(axis, Keyword::Torque)),
         }
     }

@@ -8,6 +8,8 @@ use crate::motion::MotionStatus;
 
 /// What is wrong with an argument.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: Figure 14 (the keywords' domains).
 pub enum Problem {
     /// NaN or infinite.
     NotFinite,
@@ -45,6 +47,8 @@ impl fmt::Display for ArgError {
 
 /// A default key that does not exist (`set_default("speed", ..)`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 6.2.1 (`set-default!`).
 pub struct UnknownKey;
 
 impl fmt::Display for UnknownKey {
@@ -56,9 +60,17 @@ impl fmt::Display for UnknownKey {
 /// Checks that `value` is finite and positive.
 pub(crate) fn positive(name: &'static str, value: f32) -> Result<f32, ArgError> {
     if !value.is_finite() {
-        Err(ArgError { name, problem: Problem::NotFinite, value })
+        Err(ArgError {
+            name,
+            problem: Problem::NotFinite,
+            value,
+        })
     } else if value <= 0.0 {
-        Err(ArgError { name, problem: Problem::NotPositive, value })
+        Err(ArgError {
+            name,
+            problem: Problem::NotPositive,
+            value,
+        })
     } else {
         Ok(value)
     }
@@ -66,11 +78,21 @@ pub(crate) fn positive(name: &'static str, value: f32) -> Result<f32, ArgError> 
 
 /// Checks that `value` is finite.
 pub(crate) fn finite(name: &'static str, value: f32) -> Result<f32, ArgError> {
-    if value.is_finite() { Ok(value) } else { Err(ArgError { name, problem: Problem::NotFinite, value }) }
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ArgError {
+            name,
+            problem: Problem::NotFinite,
+            value,
+        })
+    }
 }
 
 /// Why a motion (or a sleep) did not end with a result.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: section 6.3 and Figure 17 Example 2.
 pub enum MotionError<E> {
     /// An argument was rejected before anything moved.
     Arg(ArgError),
@@ -126,7 +148,9 @@ impl<E: fmt::Debug> fmt::Display for MotionError<E> {
                 s.distance,
                 s.motion.unit()
             ),
-            MotionError::AxisBusy(axis) => write!(f, "the {axis:?} axis is already driven by another motion"),
+            MotionError::AxisBusy(axis) => {
+                write!(f, "the {axis:?} axis is already driven by another motion")
+            }
             MotionError::Bus(e) => write!(f, "bus error: {e:?}"),
         }
     }

@@ -11,6 +11,8 @@ use crate::units::{ButtonId, Instant, Seconds};
 
 /// How serious an event is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+///
+/// Report: footnote 10 (the warning message on the workstation).
 pub enum Severity {
     /// Routine.
     Info,
@@ -20,6 +22,8 @@ pub enum Severity {
 
 /// How a motion ended, for the log.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 6.1 (the software logic analyzer).
 pub enum EndKind {
     /// Its `'until` predicate returned a value.
     Until,
@@ -35,6 +39,8 @@ pub enum EndKind {
 
 /// One event.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: section 6.3.
 pub enum Event {
     /// A motion started on an axis.
     MotionStarted {
@@ -109,7 +115,9 @@ impl Event {
     /// How serious it is: a write-out after a module reset is a warning.
     pub fn severity(&self) -> Severity {
         match self {
-            Event::CacheWriteOut { report, .. } if matches!(report.reason, crate::cache::WriteOut::ModuleReset { .. }) => {
+            Event::CacheWriteOut { report, .. }
+                if matches!(report.reason, crate::cache::WriteOut::ModuleReset { .. }) =>
+            {
                 Severity::Warning
             }
             Event::Impediment { .. } | Event::Collision { .. } => Severity::Warning,
@@ -121,6 +129,8 @@ impl Event {
 /// A fixed-capacity queue of events. When full, the oldest event is dropped and counted: the
 /// control loop never waits for whoever reads the log.
 #[derive(Debug)]
+///
+/// Report: section 6.1.
 pub struct EventQueue<const N: usize> {
     buf: [Option<Event>; N],
     head: usize,
@@ -131,7 +141,12 @@ pub struct EventQueue<const N: usize> {
 impl<const N: usize> EventQueue<N> {
     /// An empty queue.
     pub const fn new() -> Self {
-        EventQueue { buf: [None; N], head: 0, len: 0, dropped: 0 }
+        EventQueue {
+            buf: [None; N],
+            head: 0,
+            len: 0,
+            dropped: 0,
+        }
     }
 
     /// Appends `event`, dropping the oldest if full.
@@ -185,6 +200,8 @@ impl<const N: usize> Default for EventQueue<N> {
 /// Derives collisions: an impediment within `window` of a positive contact change, with no contact
 /// broken since, is a collision; any other impediment is just an impediment.
 #[derive(Clone, Copy, Debug)]
+///
+/// Report: section 6.3.
 pub struct CollisionDetector {
     window: Seconds,
     contacts: u8,
@@ -194,7 +211,11 @@ pub struct CollisionDetector {
 impl CollisionDetector {
     /// A detector that links an impediment to a contact change at most `window` earlier.
     pub const fn new(window: Seconds) -> Self {
-        CollisionDetector { window, contacts: 0, last_positive: None }
+        CollisionDetector {
+            window,
+            contacts: 0,
+            last_positive: None,
+        }
     }
 
     /// Records the number of contacts at `at`; returns the contact-change event if it changed.
@@ -213,7 +234,9 @@ impl CollisionDetector {
     /// Classifies an impediment of `axis` at `at`: a collision event if a positive contact change
     /// caused it.
     pub fn impediment(&mut self, at: Instant, axis: Axis) -> Option<Event> {
-        let caused = self.last_positive.is_some_and(|t| at.since(t) <= self.window);
+        let caused = self
+            .last_positive
+            .is_some_and(|t| at.since(t) <= self.window);
         caused.then_some(Event::Collision { at, axis })
     }
 }

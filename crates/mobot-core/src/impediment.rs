@@ -18,6 +18,8 @@ use crate::motion::MotionStatus;
 
 /// What an impediment handler decides. The motion's axis is stopped in every case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 6.3 and Figure 17.
 pub enum Handled {
     /// Raise: the motion fails with `MotionError::Impediment(status)` (the default).
     Raise,
@@ -28,9 +30,13 @@ pub enum Handled {
 }
 
 /// An impediment handler: given the motion's status, decides what the motion returns.
+///
+/// Report: section 6.3 (`impediment-handler`).
 pub type ImpedimentHandler = fn(&MotionStatus) -> Handled;
 
 /// The default handler: raise.
+///
+/// Report: section 6.3 and Figure 17 Example 2.
 pub fn raise(_: &MotionStatus) -> Handled {
     Handled::Raise
 }
@@ -38,6 +44,8 @@ pub fn raise(_: &MotionStatus) -> Handled {
 pin_project! {
     /// A future that runs `body` with impediments tolerated (see [`tolerate_impediments`]).
     #[must_use = "futures do nothing unless awaited"]
+    ///
+    /// Report: Figure 17 Example 3.
     pub struct Tolerate<'r, F> {
         depth: &'r Cell<u16>,
         #[pin]

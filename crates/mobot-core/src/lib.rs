@@ -48,5 +48,5 @@ pub use events::Event;
 pub use impediment::Handled;
 pub use motion::{MotionKind, MotionStatus, OnExit, Outcome};
 pub use predicate::{and, or};
-pub use robot::{Robot, EVENT_CAPACITY};
+pub use robot::{EVENT_CAPACITY, Robot};
 pub use tasks::{Task, TaskExit, Tasks};

@@ -7,8 +7,8 @@
 use core::convert::Infallible;
 
 use crate::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Direction, Drive, ErrorType, Leds, Odometry, Param,
-    ParamKind, Pose, SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Direction, Drive, ErrorType,
+    Leds, Odometry, Param, ParamKind, Pose, SonarRing, Wheelbase,
 };
 use crate::units::{ButtonId, Degrees, Instant, LedId, Millimetres, Seconds, SonarId, SwitchId};
 
@@ -23,6 +23,8 @@ pub const MOCK_LEDS: u8 = 3;
 
 /// One simulated axis.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+///
+/// Report: footnote 7 (the impediment processor).
 pub struct MockAxis {
     /// Travel since the last start.
     pub position: f32,
@@ -42,6 +44,8 @@ pub struct MockAxis {
 
 /// The mock bus.
 #[derive(Clone, Debug)]
+///
+/// Report: section 6.2.2.
 pub struct MockBus {
     now: Instant,
     params: [Option<f32>; Param::COUNT],
@@ -75,7 +79,15 @@ impl MockBus {
             now: Instant(0),
             params: [None; Param::COUNT],
             writes: [0; Param::COUNT],
-            axes: [MockAxis { position: 0.0, velocity: 0.0, drive: None, stalled: false, done: false, blocked_at: None, pushed: 0.0 }; 2],
+            axes: [MockAxis {
+                position: 0.0,
+                velocity: 0.0,
+                drive: None,
+                stalled: false,
+                done: false,
+                blocked_at: None,
+                pushed: 0.0,
+            }; 2],
             starts: 0,
             stops: 0,
             resets: 0,
@@ -83,7 +95,11 @@ impl MockBus {
             sonar: [None; MOCK_SONARS as usize],
             buttons: 0,
             leds: [Color::Off; MOCK_LEDS as usize],
-            pose: Pose { x: Millimetres(0.0), y: Millimetres(0.0), heading: Degrees(0.0) },
+            pose: Pose {
+                x: Millimetres(0.0),
+                y: Millimetres(0.0),
+                heading: Degrees(0.0),
+            },
         }
     }
 
@@ -236,7 +252,12 @@ impl Wheelbase for MockBus {
 
     fn status(&mut self, axis: Axis) -> Result<AxisStatus, Infallible> {
         let a = &self.axes[axis.index()];
-        Ok(AxisStatus { position: a.position, velocity: a.velocity, stalled: a.stalled, done: a.done })
+        Ok(AxisStatus {
+            position: a.position,
+            velocity: a.velocity,
+            stalled: a.stalled,
+            done: a.done,
+        })
     }
 
     fn reset_count(&mut self) -> Result<u32, Infallible> {
@@ -264,7 +285,12 @@ impl SonarRing for MockBus {
         Degrees(45.0 * id.0 as f32)
     }
     fn read_sonar(&mut self, id: SonarId) -> Result<Option<Millimetres>, Infallible> {
-        Ok(self.sonar.get(id.0 as usize).copied().flatten().map(Millimetres))
+        Ok(self
+            .sonar
+            .get(id.0 as usize)
+            .copied()
+            .flatten()
+            .map(Millimetres))
     }
 }
 
@@ -302,6 +328,8 @@ impl Clock for MockBus {
 }
 
 /// `'dir` as the mock reads it back, for tests.
+///
+/// Report: Figure 14 (`'dir`).
 pub fn direction_of(drive: Drive) -> Option<Direction> {
     match drive {
         Drive::Velocity(d) => Some(d),
@@ -313,6 +341,8 @@ pub fn direction_of(drive: Drive) -> Option<Direction> {
 
 /// A bus call that [`FaultyBus`] can make fail.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 6.2.2.
 pub enum Call {
     /// `write_param`.
     WriteParam,
@@ -339,9 +369,11 @@ pub enum Call {
 }
 
 /// A bus that fails on demand: wraps another (usually the [`MockBus`]) and makes the next call
-/// of a chosen kind fail with a chosen [`ErrorKind`](crate::bus::ErrorKind), as a real robot's
+/// of a chosen kind fail with a chosen [`ErrorKind`] as a real robot's
 /// serial link times out. Its error type is `ErrorKind` itself.
 #[derive(Clone, Debug)]
+///
+/// Report: section 6.2.2 and footnote 10.
 pub struct FaultyBus<B> {
     /// The bus behind.
     pub inner: B,

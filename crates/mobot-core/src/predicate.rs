@@ -7,6 +7,8 @@ use crate::motion::MotionStatus;
 
 /// What a predicate's return value means: `None` is "keep going", `Some(v)` ends the motion with
 /// result `v`.
+///
+/// Report: section 6.2.1 ("stops when this function evaluates to something other than false").
 pub trait Verdict {
     /// The motion's result when this verdict stops it.
     type Value;
@@ -30,6 +32,8 @@ impl<T> Verdict for Option<T> {
 
 /// Scheme's `(or a b)` over predicates: `a`'s value if it has one, else `b`'s; `b` is not
 /// evaluated when `a` stops the motion. Nest it to compose more.
+///
+/// Report: Figure 13 (the system's own `or`).
 pub fn or<A, B, VA, VB>(mut a: A, mut b: B) -> impl FnMut(&MotionStatus) -> Option<VA::Value>
 where
     A: FnMut(&MotionStatus) -> VA,
@@ -41,6 +45,8 @@ where
 }
 
 /// Scheme's `(and a b)`: `b`'s value when both stop, evaluated only when `a` does.
+///
+/// Report: section 6.2.1.
 pub fn and<A, B, VA, VB>(mut a: A, mut b: B) -> impl FnMut(&MotionStatus) -> Option<VB::Value>
 where
     A: FnMut(&MotionStatus) -> VA,
@@ -52,6 +58,8 @@ where
 }
 
 /// The user's part of a motion's termination predicate, as the motion stores it.
+///
+/// Report: section 6.2.1 and Figure 14's `'until`.
 pub trait Until {
     /// The motion's result when this predicate stops it.
     type Value;
@@ -63,6 +71,8 @@ pub trait Until {
 
 /// No `'until` keyword: only the system's predicates end the motion.
 #[derive(Clone, Copy, Debug, Default)]
+///
+/// Report: Figure 13 (rows without `'until`).
 pub struct NoUntil;
 
 impl Until for NoUntil {
@@ -75,6 +85,8 @@ impl Until for NoUntil {
 
 /// A user predicate given with `'until`.
 #[derive(Clone, Copy, Debug)]
+///
+/// Report: Figure 14's `'until`.
 pub struct UntilFn<F>(pub F);
 
 impl<F, V> Until for UntilFn<F>

@@ -5,7 +5,10 @@
 use core::cell::{Cell, RefCell};
 use core::future::Future;
 
-use crate::bus::{Axis, BumperMask, BumperRing, Bus, Buttons, Clock, Color, Leds, Odometry, Pose, SonarRing, Wheelbase};
+use crate::bus::{
+    Axis, BumperMask, BumperRing, Bus, Buttons, Clock, Color, Leds, Odometry, Pose, SonarRing,
+    Wheelbase,
+};
 use crate::cache::{BusStats, Cache};
 use crate::defaults::{DefaultKey, Defaults};
 use crate::error::ArgError;
@@ -20,6 +23,8 @@ use crate::units::{ButtonId, Instant, LedId, Millimetres, Seconds, SonarId};
 pub const EVENT_CAPACITY: usize = 32;
 
 /// A robot: the handle every program, predicate and circuit uses.
+///
+/// Report: section 6 (MOBOT SCHEME's robot-side environment).
 pub struct Robot<B: Bus> {
     bus: RefCell<Cache<B>>,
     defaults: Cell<Defaults>,
@@ -132,7 +137,11 @@ impl<B: Bus> Robot<B> {
 
     /// `(set-button-action! button thunk)`: a task that runs `thunk` each time `button` is
     /// pressed (section 6.2.3). Spawn it like any other task.
-    pub fn set_button_action<'r, F, Fut>(&'r self, button: ButtonId, thunk: F) -> impl Future<Output = TaskExit> + 'r
+    pub fn set_button_action<'r, F, Fut>(
+        &'r self,
+        button: ButtonId,
+        thunk: F,
+    ) -> impl Future<Output = TaskExit> + 'r
     where
         F: FnMut() -> Fut + 'r,
         Fut: Future + 'r,
@@ -199,7 +208,11 @@ impl<B: Bus> Robot<B> {
 
     /// Tolerance wins over the handler: the report's macro replaces the handler for its body.
     pub(crate) fn impediment_policy(&self, status: &MotionStatus) -> Handled {
-        if self.tolerating.get() > 0 { Handled::Tolerate } else { (self.handler.get())(status) }
+        if self.tolerating.get() > 0 {
+            Handled::Tolerate
+        } else {
+            (self.handler.get())(status)
+        }
     }
 
     /// Logs a write-out the cache made (after a module reset, it is the footnote-10 warning).

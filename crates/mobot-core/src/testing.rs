@@ -17,7 +17,14 @@ use crate::units::{ButtonId, LedId, Seconds, SonarId};
 
 /// Polls `fut` once per tick, advancing the mock's clock and axes by `dt` before each tick after
 /// the first, for at most `max_ticks` ticks. Returns its output, or `None` if it did not finish.
-pub fn run_until_ready<F: Future>(robot: &Robot<MockBus>, mut fut: Pin<&mut F>, dt: Seconds, max_ticks: u32) -> Option<F::Output> {
+///
+/// Report: section 6.1 (the workstation REPL, in miniature).
+pub fn run_until_ready<F: Future>(
+    robot: &Robot<MockBus>,
+    mut fut: Pin<&mut F>,
+    dt: Seconds,
+    max_ticks: u32,
+) -> Option<F::Output> {
     let mut cx = Context::from_waker(Waker::noop());
     for tick in 0..max_ticks {
         if tick > 0 {
@@ -51,7 +58,12 @@ impl Workload {
             let until = or(
                 |_: &MotionStatus| !self.bumpers.get().is_empty(),
                 or(
-                    |_: &MotionStatus| r.read_sonar(SonarId(2)).ok().flatten().is_some_and(|d| d.0 < 300.0),
+                    |_: &MotionStatus| {
+                        r.read_sonar(SonarId(2))
+                            .ok()
+                            .flatten()
+                            .is_some_and(|d| d.0 < 300.0)
+                    },
                     |s: &MotionStatus| s.distance > 200.0,
                 ),
             );
@@ -83,7 +95,11 @@ impl Workload {
         r.with_bus(|b| {
             let m = b.inner_mut();
             m.advance(Seconds(0.01));
-            m.bumpers = if tick % 97 < 3 { BumperMask(1 << 3) } else { BumperMask::NONE };
+            m.bumpers = if tick % 97 < 3 {
+                BumperMask(1 << 3)
+            } else {
+                BumperMask::NONE
+            };
             m.sonar[2] = Some(if tick % 131 < 2 { 250.0 } else { 2000.0 });
             m.buttons = u32::from(tick % 500 < 5);
         });

@@ -4,14 +4,20 @@ use core::ops::{Add, Sub};
 
 /// A length in millimetres.
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
+///
+/// Report: section 6.2.1 (Figure 13's distances are in mm).
 pub struct Millimetres(pub f32);
 
 /// An angle in degrees; counter-clockwise is positive, 0° faces the robot's front.
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
+///
+/// Report: section 5.1 (θ, the relative orientation).
 pub struct Degrees(pub f32);
 
 /// A duration in seconds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
+///
+/// Report: section 6.2.1.
 pub struct Seconds(pub f32);
 
 /// A point in time read from the robot's [`Clock`](crate::bus::Clock), in microseconds since power-on.
@@ -19,6 +25,8 @@ pub struct Seconds(pub f32);
 /// Integer microseconds so that time never loses resolution on a long run (an `f32` of seconds
 /// would after a few hours).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+///
+/// Report: section 6.
 pub struct Instant(pub u64);
 
 impl Instant {
@@ -32,7 +40,11 @@ impl Add<Seconds> for Instant {
     type Output = Instant;
     /// Negative and NaN durations add nothing; durations round to the microsecond.
     fn add(self, d: Seconds) -> Instant {
-        let us = if d.0 > 0.0 { (d.0 as f64 * 1e6 + 0.5) as u64 } else { 0 };
+        let us = if d.0 > 0.0 {
+            (d.0 as f64 * 1e6 + 0.5) as u64
+        } else {
+            0
+        };
         Instant(self.0.saturating_add(us))
     }
 }

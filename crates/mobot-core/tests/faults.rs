@@ -1,8 +1,8 @@
 //! A failing bus and a resetting module: the robot never runs on unowned, and the cache repairs
 //! what the module forgot (footnote 10), also when a reset happens mid-motion or a write-out fails.
 
-use core::pin::{pin, Pin};
 use core::future::Future;
+use core::pin::{Pin, pin};
 use core::task::{Context, Poll, Waker};
 
 use mobot_core::bus::{Axis, ErrorKind, Param};
@@ -24,7 +24,12 @@ fn mock<R>(r: &Faulty, f: impl FnOnce(&mut FaultyBus<MockBus>) -> R) -> R {
 
 /// Polls once per tick, advancing 10 ms before each poll after the first; `between` may change
 /// the bus before a poll.
-fn drive<F: Future>(r: &Faulty, mut fut: Pin<&mut F>, ticks: u32, mut between: impl FnMut(u32, &Faulty)) -> Option<F::Output> {
+fn drive<F: Future>(
+    r: &Faulty,
+    mut fut: Pin<&mut F>,
+    ticks: u32,
+    mut between: impl FnMut(u32, &Faulty),
+) -> Option<F::Output> {
     let mut cx = Context::from_waker(Waker::noop());
     for t in 0..ticks {
         if t > 0 {
@@ -39,7 +44,9 @@ fn drive<F: Future>(r: &Faulty, mut fut: Pin<&mut F>, ticks: u32, mut between: i
 }
 
 fn warnings(r: &Faulty) -> Vec<Event> {
-    core::iter::from_fn(|| r.pop_event()).filter(|e| e.severity() == Severity::Warning).collect()
+    core::iter::from_fn(|| r.pop_event())
+        .filter(|e| e.severity() == Severity::Warning)
+        .collect()
 }
 
 #[test]
@@ -51,7 +58,11 @@ fn a_failed_status_read_mid_motion_stops_the_axis_and_frees_it() {
         }
     });
     assert_eq!(out, Some(Err(MotionError::Bus(ErrorKind::Timeout))));
-    assert_eq!(mock(&r, |b| b.inner.axis(Axis::Translation).drive), None, "the motor was stopped");
+    assert_eq!(
+        mock(&r, |b| b.inner.axis(Axis::Translation).drive),
+        None,
+        "the motor was stopped"
+    );
     assert!(!r.is_busy(Axis::Translation));
 }
 
@@ -68,18 +79,30 @@ fn a_failed_clock_read_at_the_start_starts_nothing() {
 #[test]
 fn a_failed_write_out_after_a_reset_is_retried() {
     let r = faulty();
-    assert_eq!(drive(&r, pin!(r.translate().by(10.0)), 100, |_, _| {}), Some(Ok(Outcome::Completed)));
+    assert_eq!(
+        drive(&r, pin!(r.translate().by(10.0)), 100, |_, _| {}),
+        Some(Ok(Outcome::Completed))
+    );
     mock(&r, |b| {
         b.inner.reset_module();
         b.fail_next(Call::WriteParam, ErrorKind::Timeout);
     });
     // The write-out fails: so does this motion, before anything starts.
     let out = drive(&r, pin!(r.translate().by(10.0)), 100, |_, _| {});
-    assert!(matches!(out, Some(Err(MotionError::Bus(ErrorKind::Timeout)))), "{out:?}");
+    assert!(
+        matches!(out, Some(Err(MotionError::Bus(ErrorKind::Timeout)))),
+        "{out:?}"
+    );
     let _ = warnings(&r);
     // The next one writes everything out again and runs.
-    assert_eq!(drive(&r, pin!(r.translate().by(10.0)), 100, |_, _| {}), Some(Ok(Outcome::Completed)));
-    assert_eq!(mock(&r, |b| b.inner.param(Param::TRANSLATE_SPEED)), Some(300.0));
+    assert_eq!(
+        drive(&r, pin!(r.translate().by(10.0)), 100, |_, _| {}),
+        Some(Ok(Outcome::Completed))
+    );
+    assert_eq!(
+        mock(&r, |b| b.inner.param(Param::TRANSLATE_SPEED)),
+        Some(300.0)
+    );
     let w = warnings(&r);
     assert!(
         w.iter().any(|e| matches!(e, Event::CacheWriteOut { report, .. } if report.reason == WriteOut::ModuleReset { from: 0, to: 1 })),
@@ -107,10 +130,17 @@ fn a_module_reset_mid_motion_ends_it_with_the_parameters_back() {
     }
     let (t, out) = out.expect("the motion ended instead of hanging");
     assert_eq!(t, 50, "detected at the tick of the reset");
-    let Err(MotionError::ModuleReset(status)) = out else { panic!("{out:?}") };
+    let Err(MotionError::ModuleReset(status)) = out else {
+        panic!("{out:?}")
+    };
     assert!(status.distance > 0.0 && status.distance < 1000.0);
-    assert_eq!(r.with_bus(|b| b.inner().param(Param::TRANSLATE_SPEED)), Some(300.0), "written back");
-    let warned = core::iter::from_fn(|| r.pop_event()).any(|e| e.severity() == Severity::Warning && e.name() == "cache_write_out");
+    assert_eq!(
+        r.with_bus(|b| b.inner().param(Param::TRANSLATE_SPEED)),
+        Some(300.0),
+        "written back"
+    );
+    let warned = core::iter::from_fn(|| r.pop_event())
+        .any(|e| e.severity() == Severity::Warning && e.name() == "cache_write_out");
     assert!(warned);
     assert!(!r.is_busy(Axis::Translation));
     let mut again = pin!(r.translate().by(100.0));
@@ -135,6 +165,9 @@ fn a_program_mixes_sensor_reads_and_motions_with_question_marks() {
     }
     let r = faulty();
     mock(&r, |b| b.fail_next(Call::ReadBumpers, ErrorKind::Other));
-    assert_eq!(drive(&r, pin!(program(&r)), 10, |_, _| {}), Some(Err(MotionError::Bus(ErrorKind::Other))));
+    assert_eq!(
+        drive(&r, pin!(program(&r)), 10, |_, _| {}),
+        Some(Err(MotionError::Bus(ErrorKind::Other)))
+    );
     assert_eq!(drive(&r, pin!(program(&r)), 100, |_, _| {}), Some(Ok(0)));
 }

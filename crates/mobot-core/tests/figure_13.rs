@@ -17,9 +17,21 @@ const STOPPED: Option<Term> = Some(Term::Stopped);
 
 /// Runs `ticks` of an indeterminate motion and returns the mock's speed parameter and the
 /// axis's velocity then: the motion must still be running.
-fn runs_indefinitely(m: core::pin::Pin<&mut impl core::future::Future>, r: &mobot_core::Robot<mobot_core::mock::MockBus>, ticks: u32) -> (f32, f32) {
-    assert!(finish(r, m, ticks).is_none(), "an indeterminate motion ended by itself");
-    mock(r, |m| (m.param(Param::TRANSLATE_SPEED).unwrap(), m.axis(Axis::Translation).velocity))
+fn runs_indefinitely(
+    m: core::pin::Pin<&mut impl core::future::Future>,
+    r: &mobot_core::Robot<mobot_core::mock::MockBus>,
+    ticks: u32,
+) -> (f32, f32) {
+    assert!(
+        finish(r, m, ticks).is_none(),
+        "an indeterminate motion ended by itself"
+    );
+    mock(r, |m| {
+        (
+            m.param(Param::TRANSLATE_SPEED).unwrap(),
+            m.axis(Axis::Translation).velocity,
+        )
+    })
 }
 
 #[test]
@@ -44,7 +56,12 @@ fn translate_by_750_stops_at_750() {
     assert_eq!(m.termination().terms(), [IMPEDIMENT, None, STOPPED]);
     let (ticks, out) = finish(&r, pin!(m), 2000).expect("a 'by motion ends");
     assert_eq!(out, Ok(Outcome::Completed));
-    let (pos, speed) = mock(&r, |m| (m.axis(Axis::Translation).position, m.param(Param::TRANSLATE_SPEED)));
+    let (pos, speed) = mock(&r, |m| {
+        (
+            m.axis(Axis::Translation).position,
+            m.param(Param::TRANSLATE_SPEED),
+        )
+    });
     assert_eq!(pos, 750.0);
     assert_eq!(speed, Some(300.0));
     // 750 mm at 300 mm/s takes at least 2.5 s, i.e. 250 ticks.
@@ -70,14 +87,19 @@ fn translate_by_2000_vel_400() {
     assert_eq!(out, Ok(Outcome::Completed));
     assert_eq!(mock(&r, |m| m.axis(Axis::Translation).position), 2000.0);
     assert_eq!(mock(&r, |m| m.param(Param::TRANSLATE_SPEED)), Some(400.0));
-    assert!(ticks >= 500, "2 m at 400 mm/s is at least 5 s, took {ticks} ticks");
+    assert!(
+        ticks >= 500,
+        "2 m at 400 mm/s is at least 5 s, took {ticks} ticks"
+    );
 }
 
 #[test]
 fn translate_until_bumpers_returns_true() {
     let r = robot();
     // (translate 'until (lambda (status) (not (zero? (read-bumpers)))))
-    let m = r.translate().until(|_| !r.read_bumpers().unwrap().is_empty());
+    let m = r
+        .translate()
+        .until(|_| !r.read_bumpers().unwrap().is_empty());
     assert_eq!(m.termination().terms(), [IMPEDIMENT, USER, None]);
     let (ticks, out) = drive(&r, pin!(m), 1000, |tick, r| {
         if tick == 150 {
@@ -92,10 +114,18 @@ fn translate_until_bumpers_returns_true() {
 }
 
 /// (translate 'until (lambda (status) (> *threshold* (read-sonar 2))) 'by 640 'vel 450)
-fn sonar_row(r: &mobot_core::Robot<mobot_core::mock::MockBus>) -> impl core::future::Future<Output = mobot_core::motion::MotionResult<bool, core::convert::Infallible>> + '_ {
+fn sonar_row(
+    r: &mobot_core::Robot<mobot_core::mock::MockBus>,
+) -> impl core::future::Future<
+    Output = mobot_core::motion::MotionResult<bool, core::convert::Infallible>,
+> + '_ {
     const THRESHOLD: f32 = 500.0;
     r.translate()
-        .until(move |_| r.read_sonar(SonarId(2)).unwrap().is_some_and(|range| THRESHOLD > range.0))
+        .until(move |_| {
+            r.read_sonar(SonarId(2))
+                .unwrap()
+                .is_some_and(|range| THRESHOLD > range.0)
+        })
         .by(640.0)
         .vel(450.0)
 }
@@ -104,7 +134,12 @@ fn sonar_row(r: &mobot_core::Robot<mobot_core::mock::MockBus>) -> impl core::fut
 fn translate_until_sonar_by_640_vel_450_sonar_first() {
     let r = robot();
     assert_eq!(
-        r.translate().until(|_| false).by(640.0).vel(450.0).termination().terms(),
+        r.translate()
+            .until(|_| false)
+            .by(640.0)
+            .vel(450.0)
+            .termination()
+            .terms(),
         [IMPEDIMENT, USER, STOPPED]
     );
     mock(&r, |m| m.sonar[2] = Some(2000.0));
@@ -133,10 +168,20 @@ fn translate_until_sonar_by_640_vel_450_distance_first() {
 fn impediment_is_checked_before_every_other_term() {
     for with_user in [false, true] {
         let r = robot();
-        mock(&r, |m| m.axis_mut(Axis::Translation).blocked_at = Some(300.0));
+        mock(&r, |m| {
+            m.axis_mut(Axis::Translation).blocked_at = Some(300.0)
+        });
         // The user predicate would also fire at the stall; impediment? comes first.
         let out = if with_user {
-            finish(&r, pin!(r.translate().by(750.0).until(|s| s.velocity == 0.0 && s.ticks > 0)), 2000)
+            finish(
+                &r,
+                pin!(
+                    r.translate()
+                        .by(750.0)
+                        .until(|s| s.velocity == 0.0 && s.ticks > 0)
+                ),
+                2000,
+            )
         } else {
             finish(&r, pin!(r.translate().by(750.0).until(|_| false)), 2000)
         };
@@ -156,14 +201,20 @@ fn rotate_takes_the_same_keywords_in_degrees() {
     assert_eq!(out, Ok(Outcome::Completed));
     assert_eq!(mock(&r, |m| m.axis(Axis::Rotation).position), -90.0);
     assert_eq!(mock(&r, |m| m.param(Param::ROTATE_SPEED)), Some(30.0));
-    assert_eq!(mock(&r, |m| m.param(Param::TRANSLATE_SPEED)), None, "rotate leaves translation alone");
+    assert_eq!(
+        mock(&r, |m| m.param(Param::TRANSLATE_SPEED)),
+        None,
+        "rotate leaves translation alone"
+    );
 }
 
 #[test]
 fn predicate_value_is_the_motions_result() {
     // Figure 12: push 'until returns the sign of the change.
     let r = robot();
-    let m = r.translate().until(|s| (s.distance > 100.0).then_some(if s.velocity > 0.0 { 1i8 } else { -1 }));
+    let m = r
+        .translate()
+        .until(|s| (s.distance > 100.0).then_some(if s.velocity > 0.0 { 1i8 } else { -1 }));
     let (_, out) = finish(&r, pin!(m), 1000).unwrap();
     assert_eq!(out, Ok(Outcome::Until(1)));
 }
@@ -185,5 +236,9 @@ fn composed_predicates_short_circuit_like_scheme_or() {
     assert_eq!(out, Ok(Outcome::Until(true)));
     // The predicate runs from the tick after the start (tick 0) up to the stopping tick.
     assert!(stop_tick > 1);
-    assert_eq!(b_calls.get(), stop_tick - 1, "b ran on every tick before a stopped the motion, and not on that tick");
+    assert_eq!(
+        b_calls.get(),
+        stop_tick - 1,
+        "b ran on every tick before a stopped the motion, and not on that tick"
+    );
 }

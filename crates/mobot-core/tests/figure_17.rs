@@ -20,13 +20,17 @@ fn grab_at(tick: u32) -> impl FnMut(u32, &mobot_core::Robot<mobot_core::mock::Mo
 }
 
 fn impediments_logged(r: &mobot_core::Robot<mobot_core::mock::MockBus>) -> usize {
-    core::iter::from_fn(|| r.pop_event()).filter(|e| matches!(e, Event::Impediment { .. })).count()
+    core::iter::from_fn(|| r.pop_event())
+        .filter(|e| matches!(e, Event::Impediment { .. }))
+        .count()
 }
 
 #[test]
 fn example_1_move_until_the_bumpers_detect_a_collision() {
     let r = robot();
-    let m = r.translate().until(|_| !r.read_bumpers().unwrap().is_empty());
+    let m = r
+        .translate()
+        .until(|_| !r.read_bumpers().unwrap().is_empty());
     let (_, out) = drive(&r, pin!(m), 1000, |t, r| {
         if t == 80 {
             mock(r, |m| m.bumpers = BumperMask(1 << 3));
@@ -39,14 +43,29 @@ fn example_1_move_until_the_bumpers_detect_a_collision() {
 #[test]
 fn example_2_an_impediment_stops_the_motors_and_raises_with_the_status() {
     let r = robot();
-    let (_, out) = drive(&r, pin!(r.translate()), 1000, grab_at(100)).expect("the grab ends the motion");
-    let Err(MotionError::Impediment(status)) = out else { panic!("expected Error: Impediment, got {out:?}") };
-    assert_eq!(status.motion, MotionKind::Translate, "the error names the motion");
+    let (_, out) =
+        drive(&r, pin!(r.translate()), 1000, grab_at(100)).expect("the grab ends the motion");
+    let Err(MotionError::Impediment(status)) = out else {
+        panic!("expected Error: Impediment, got {out:?}")
+    };
+    assert_eq!(
+        status.motion,
+        MotionKind::Translate,
+        "the error names the motion"
+    );
     assert!(status.stalled);
-    assert!(status.time.0 > 0.9 && status.time.0 < 1.1, "status carries the time, {:?}", status.time);
+    assert!(
+        status.time.0 > 0.9 && status.time.0 < 1.1,
+        "status carries the time, {:?}",
+        status.time
+    );
     assert!(status.distance > 0.0);
     // The mock's stall already halted the axis; what matters is that the handler sent stop.
-    assert_eq!(mock(&r, |m| m.stops()), 1, "the default handler stopped the motors");
+    assert_eq!(
+        mock(&r, |m| m.stops()),
+        1,
+        "the default handler stopped the motors"
+    );
     assert_eq!(impediments_logged(&r), 1);
     // ":a aborts out of the debugger": the robot is usable again at once.
     let (_, again) = finish(&r, pin!(r.translate().by(100.0)), 1000).unwrap();
@@ -56,9 +75,23 @@ fn example_2_an_impediment_stops_the_motors_and_raises_with_the_status() {
 #[test]
 fn example_3_tolerated_impediments_return_impediment() {
     let r = robot();
-    let (_, out) = drive(&r, pin!(r.tolerate_impediments(r.translate())), 1000, grab_at(50)).unwrap();
-    assert_eq!(out, Ok(Outcome::Impediment), "Lily> (tolerate-impediments (translate)) => 'impediment");
-    assert_eq!(mock(&r, |m| m.stops()), 1, "the impediment handling system stopped the robot");
+    let (_, out) = drive(
+        &r,
+        pin!(r.tolerate_impediments(r.translate())),
+        1000,
+        grab_at(50),
+    )
+    .unwrap();
+    assert_eq!(
+        out,
+        Ok(Outcome::Impediment),
+        "Lily> (tolerate-impediments (translate)) => 'impediment"
+    );
+    assert_eq!(
+        mock(&r, |m| m.stops()),
+        1,
+        "the impediment handling system stopped the robot"
+    );
     // Outside the wrapper the default handler is back.
     let (_, out) = drive(&r, pin!(r.translate()), 1000, grab_at(50)).unwrap();
     assert!(matches!(out, Err(MotionError::Impediment(_))));
@@ -66,8 +99,8 @@ fn example_3_tolerated_impediments_return_impediment() {
 
 #[test]
 fn tolerance_covers_only_the_wrapped_body_not_other_tasks() {
-    use mobot_core::units::Seconds;
     use mobot_core::Tasks;
+    use mobot_core::units::Seconds;
     let r = robot();
     // Task A sits inside tolerate-impediments, sleeping; task B's motion stalls meanwhile.
     let mut a = pin!(r.tolerate_impediments(async { r.sleep(Seconds(5.0)).await }));
@@ -86,7 +119,10 @@ fn tolerance_covers_only_the_wrapped_body_not_other_tasks() {
     }
     let state = tasks.state(b_id).unwrap();
     assert!(
-        matches!(state, mobot_core::tasks::TaskState::Finished(Err(MotionError::Impediment(_)))),
+        matches!(
+            state,
+            mobot_core::tasks::TaskState::Finished(Err(MotionError::Impediment(_)))
+        ),
         "B's impediment was raised, not tolerated: {state:?}"
     );
 }
@@ -98,10 +134,16 @@ fn the_handler_is_replaceable_and_none_restores_the_default() {
     }
     let r = robot();
     r.set_impediment_handler(Some(millimetres_travelled));
-    mock(&r, |m| m.axis_mut(Axis::Translation).blocked_at = Some(420.0));
+    mock(&r, |m| {
+        m.axis_mut(Axis::Translation).blocked_at = Some(420.0)
+    });
     let (_, out) = finish(&r, pin!(r.translate()), 1000).unwrap();
     assert_eq!(out, Ok(Outcome::Handled(420)));
-    assert_eq!(mock(&r, |m| m.stops()), 1, "stopped whatever the handler says");
+    assert_eq!(
+        mock(&r, |m| m.stops()),
+        1,
+        "stopped whatever the handler says"
+    );
 
     fn tolerate(_: &mobot_core::MotionStatus) -> Handled {
         Handled::Tolerate
@@ -124,7 +166,13 @@ fn contact_changes_impediments_and_collisions_are_distinct_events() {
     assert_eq!(touch.name(), "contact_change");
     assert_eq!(d.contacts(at(1.1), 1), None, "no change, no event");
     // An impediment right after it is a collision.
-    assert_eq!(d.impediment(at(1.2), Axis::Translation), Some(Event::Collision { at: at(1.2), axis: Axis::Translation }));
+    assert_eq!(
+        d.impediment(at(1.2), Axis::Translation),
+        Some(Event::Collision {
+            at: at(1.2),
+            axis: Axis::Translation
+        })
+    );
     // Long after the contact, an impediment is not caused by it.
     assert_eq!(d.impediment(at(3.0), Axis::Translation), None);
     // A negative contact change is a break, and an impediment after it is no collision.
@@ -138,9 +186,23 @@ fn contact_changes_impediments_and_collisions_are_distinct_events() {
     // The robot's own log names them apart too.
     let r = robot();
     let _ = drive(&r, pin!(r.translate()), 200, grab_at(20)).unwrap();
-    let names: Vec<&str> = core::iter::from_fn(|| r.pop_event()).map(|e| e.name()).collect();
+    let names: Vec<&str> = core::iter::from_fn(|| r.pop_event())
+        .map(|e| e.name())
+        .collect();
     assert_eq!(names, ["motion_start", "impediment", "motion_end"]);
-    let imp = Event::Impediment { at: at(0.0), status: mobot_core::MotionStatus { motion: MotionKind::Translate, distance: 0.0, velocity: 0.0, time: Seconds(0.0), stalled: true, done: false, bumpers: BumperMask::NONE, ticks: 0 } };
+    let imp = Event::Impediment {
+        at: at(0.0),
+        status: mobot_core::MotionStatus {
+            motion: MotionKind::Translate,
+            distance: 0.0,
+            velocity: 0.0,
+            time: Seconds(0.0),
+            stalled: true,
+            done: false,
+            bumpers: BumperMask::NONE,
+            ticks: 0,
+        },
+    };
     assert_eq!(imp.severity(), Severity::Warning);
     assert_eq!(touch.severity(), Severity::Info);
 }

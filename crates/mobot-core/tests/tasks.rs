@@ -9,12 +9,17 @@ use core::pin::pin;
 use common::{advance, mock, robot};
 use mobot_core::bus::{Axis, BumperMask, Color};
 use mobot_core::mock::MockBus;
-use mobot_core::tasks::{join, race, Either, Full, Lock, Signal, TaskState};
+use mobot_core::tasks::{Either, Full, Lock, Signal, TaskState, join, race};
 use mobot_core::units::{ButtonId, LedId, Seconds};
 use mobot_core::{MotionError, Outcome, Robot, Tasks};
 
 /// The control loop: advance the world, then poll every task once.
-fn run<const N: usize>(r: &Robot<MockBus>, tasks: &mut Tasks<'_, N>, ticks: u32, mut between: impl FnMut(u32)) {
+fn run<const N: usize>(
+    r: &Robot<MockBus>,
+    tasks: &mut Tasks<'_, N>,
+    ticks: u32,
+    mut between: impl FnMut(u32),
+) {
     for tick in 0..ticks {
         if tick > 0 {
             advance(r);
@@ -58,7 +63,11 @@ fn tasks_are_polled_once_per_tick_in_a_fixed_order() {
 #[test]
 fn capacity_overflow_is_an_error_not_a_panic() {
     let r = robot();
-    let (mut a, mut b, mut c) = (pin!(r.sleep(Seconds(1.0))), pin!(r.sleep(Seconds(1.0))), pin!(r.sleep(Seconds(1.0))));
+    let (mut a, mut b, mut c) = (
+        pin!(r.sleep(Seconds(1.0))),
+        pin!(r.sleep(Seconds(1.0))),
+        pin!(r.sleep(Seconds(1.0))),
+    );
     let mut tasks: Tasks<'_, 2> = Tasks::new();
     assert!(tasks.spawn(a.as_mut()).is_ok());
     assert!(tasks.spawn(b.as_mut()).is_ok());
@@ -115,7 +124,10 @@ fn a_bumper_poller_updates_a_variable_the_program_reads() {
     // The poller runs before the program in each tick, so the program stops in the tick the
     // switch closed, 1.2 s in, still accelerating at Figure 14's 225 mm/s²: x = a t² / 2.
     let expected = 0.5 * 225.0 * 1.2f32 * 1.2;
-    assert!((pos - expected).abs() < 3.0, "stopped at {pos}, expected {expected}");
+    assert!(
+        (pos - expected).abs() < 3.0,
+        "stopped at {pos}, expected {expected}"
+    );
 }
 
 #[test]
@@ -162,7 +174,11 @@ fn a_lock_makes_the_second_task_wait() {
     tasks.spawn(b.as_mut()).unwrap();
     run(&r, &mut tasks, 50, |_| {});
     assert_eq!(*lock.try_lock().unwrap(), 11);
-    assert!(b_got_it_at.get().unwrap().0 >= 200_000, "B waited for A's 0.2 s: {:?}", b_got_it_at.get());
+    assert!(
+        b_got_it_at.get().unwrap().0 >= 200_000,
+        "B waited for A's 0.2 s: {:?}",
+        b_got_it_at.get()
+    );
 }
 
 #[test]
@@ -196,12 +212,27 @@ fn a_button_action_runs_its_thunk_as_its_own_task() {
         305 => mock(&r, |m| m.buttons = 0),
         _ => {}
     });
-    assert_eq!(led_at_tick_110, Color::Red, "the thunk ran while the program moved");
-    assert_eq!(runs_after_first_hold, 1, "a held button is one press (edge, not level)");
+    assert_eq!(
+        led_at_tick_110,
+        Color::Red,
+        "the thunk ran while the program moved"
+    );
+    assert_eq!(
+        runs_after_first_hold, 1,
+        "a held button is one press (edge, not level)"
+    );
     assert_eq!(runs.get(), 2, "the second press ran it again");
     assert_eq!(mock(&r, |m| m.leds[0]), Color::Off, "and it finished");
-    assert_eq!(tasks.state(prog), Some(TaskState::Finished(Ok(()))), "the program was not disturbed");
-    assert_eq!(tasks.state(act), Some(TaskState::Running), "the action waits for the next press");
+    assert_eq!(
+        tasks.state(prog),
+        Some(TaskState::Finished(Ok(()))),
+        "the program was not disturbed"
+    );
+    assert_eq!(
+        tasks.state(act),
+        Some(TaskState::Running),
+        "the action waits for the next press"
+    );
 }
 
 #[test]
@@ -239,16 +270,28 @@ fn join_runs_translation_and_rotation_in_parallel() {
 #[test]
 fn race_drops_the_loser_and_a_dropped_motion_stops_its_axis() {
     let r = robot();
-    let out = common::finish(&r, pin!(race(r.translate(), r.sleep(Seconds(0.5)))), 1000).unwrap().1;
+    let out = common::finish(&r, pin!(race(r.translate(), r.sleep(Seconds(0.5)))), 1000)
+        .unwrap()
+        .1;
     assert!(matches!(out, Either::Right(Ok(()))));
-    assert_eq!(mock(&r, |m| m.axis(Axis::Translation).drive), None, "the cancelled translate stopped");
+    assert_eq!(
+        mock(&r, |m| m.axis(Axis::Translation).drive),
+        None,
+        "the cancelled translate stopped"
+    );
     assert!(!r.is_busy(Axis::Translation), "and released its axis");
 }
 
 #[test]
 fn two_motions_on_one_axis_is_an_error_for_the_second() {
     let r = robot();
-    let out = common::finish(&r, pin!(join(r.translate().by(100.0), r.translate().by(50.0))), 1000).unwrap().1;
+    let out = common::finish(
+        &r,
+        pin!(join(r.translate().by(100.0), r.translate().by(50.0))),
+        1000,
+    )
+    .unwrap()
+    .1;
     assert_eq!(out.0, Ok(Outcome::Completed));
     assert_eq!(out.1, Err(MotionError::AxisBusy(Axis::Translation)));
 }

@@ -6,6 +6,8 @@ use crate::units::{Degrees, SwitchId};
 
 /// Which switches are compressed: bit `i` is switch `i` (what `(read-bumpers)` returns).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+///
+/// Report: section 6.2.3 (the pushbutton bumpers) and Figure 13's `(read-bumpers)`.
 pub struct BumperMask(pub u32);
 
 impl BumperMask {
@@ -29,11 +31,17 @@ impl BumperMask {
 
     /// This mask with switch `id` compressed.
     pub const fn with(self, id: SwitchId) -> BumperMask {
-        if id.0 < 32 { BumperMask(self.0 | (1 << id.0)) } else { self }
+        if id.0 < 32 {
+            BumperMask(self.0 | (1 << id.0))
+        } else {
+            self
+        }
     }
 }
 
 /// A ring (or, on CAMEL, a line) of bumper switches.
+///
+/// Report: sections 5.2 and 6.2.3, Figure 8 (align reads the bumper configuration).
 pub trait BumperRing: ErrorType {
     /// How many switches there are (at most 32).
     fn switch_count(&self) -> u8;

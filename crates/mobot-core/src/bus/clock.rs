@@ -5,6 +5,8 @@ use super::ErrorType;
 use crate::units::Instant;
 
 /// A monotonic clock.
+///
+/// Report: section 6 (real-time constraints) and footnote 8 (predicate rate).
 pub trait Clock: ErrorType {
     /// The time now.
     fn now(&mut self) -> Result<Instant, Self::Error>;

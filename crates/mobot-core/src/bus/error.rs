@@ -23,6 +23,8 @@ pub enum ErrorKind {
 }
 
 /// A bus error: any type that can tell its [`ErrorKind`].
+///
+/// Report: section 6.2.2 (RPC to the module processors can fail).
 pub trait Error: Debug {
     /// The kind of this error.
     fn kind(&self) -> ErrorKind;
@@ -43,6 +45,8 @@ impl Error for Infallible {
 }
 
 /// The error type shared by every capability trait of one bus.
+///
+/// Report: section 6.2.2.
 pub trait ErrorType {
     /// The error its fallible methods return.
     type Error: Error;

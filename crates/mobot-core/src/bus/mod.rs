@@ -20,6 +20,8 @@ pub use wheelbase::{Axis, AxisStatus, Direction, Drive, Param, ParamKind, Wheelb
 
 /// A whole robot: every capability on one bus with one error type. Implemented for every type
 /// that implements them all.
+///
+/// Report: section 6.2.2: "each robot contains, on average, more than nine individual processors".
 pub trait Bus: Wheelbase + BumperRing + SonarRing + Odometry + Buttons + Leds + Clock {}
 
 impl<T: Wheelbase + BumperRing + SonarRing + Odometry + Buttons + Leds + Clock + ?Sized> Bus for T {}

@@ -6,6 +6,8 @@ use crate::units::{Degrees, Millimetres};
 
 /// A planar pose: x right, y up, heading 0° along +x, counter-clockwise positive.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+///
+/// Report: section 5.3 (odometry drifts; the Pusher/Steerer compensates by sensing).
 pub struct Pose {
     /// x, mm.
     pub x: Millimetres,
@@ -16,6 +18,8 @@ pub struct Pose {
 }
 
 /// The encoders' estimate of where the robot is.
+///
+/// Report: section 5.3 and Figure 13 (`stopped?` "is triggered by checking odometry").
 pub trait Odometry: ErrorType {
     /// The dead-reckoned pose since power-on.
     fn odometry(&mut self) -> Result<Pose, Self::Error>;

@@ -6,6 +6,8 @@ use crate::units::{ButtonId, LedId};
 
 /// An LED colour.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+///
+/// Report: section 6.2.3 (multi-colored LEDs).
 pub enum Color {
     /// Dark.
     #[default]
@@ -22,7 +24,13 @@ pub enum Color {
 
 impl Color {
     /// Every colour, in order.
-    pub const ALL: [Color; 5] = [Color::Off, Color::Red, Color::Green, Color::Yellow, Color::Blue];
+    pub const ALL: [Color; 5] = [
+        Color::Off,
+        Color::Red,
+        Color::Green,
+        Color::Yellow,
+        Color::Blue,
+    ];
 
     /// The colour's lower-case name ("off", "red", ...).
     pub const fn name(self) -> &'static str {
@@ -42,6 +50,8 @@ impl Color {
 }
 
 /// The push-buttons.
+///
+/// Report: section 6.2.3 (action cues).
 pub trait Buttons: ErrorType {
     /// How many buttons there are.
     fn button_count(&self) -> u8;
@@ -50,6 +60,8 @@ pub trait Buttons: ErrorType {
 }
 
 /// The LEDs.
+///
+/// Report: section 6.2.3.
 pub trait Leds: ErrorType {
     /// How many LEDs there are.
     fn led_count(&self) -> u8;

@@ -5,6 +5,8 @@ use super::ErrorType;
 use crate::units::{Degrees, Millimetres, SonarId};
 
 /// A ring of sonar units, each pinging at its own rate.
+///
+/// Report: section 5.2 (graze's sonar corner detector) and Figure 13's `(read-sonar 2)`.
 pub trait SonarRing: ErrorType {
     /// How many units there are.
     fn sonar_count(&self) -> u8;

@@ -6,6 +6,8 @@ use super::ErrorType;
 /// One axis of a synchro-drive wheelbase. Translation is in mm, mm/s, mm/s²; rotation in degrees,
 /// degrees/s, degrees/s² ("axis units").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+///
+/// Report: section 5.3 ("the rotational and translational motions here are decoupled").
 pub enum Axis {
     /// Forward and backward along the heading.
     Translation,
@@ -25,6 +27,8 @@ impl Axis {
 
 /// Which parameter of an axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+///
+/// Report: Figures 14 and 16.
 pub enum ParamKind {
     /// Cruise speed (axis units per second), always positive.
     Speed,
@@ -110,6 +114,8 @@ impl Direction {
 
 /// What an axis is told to do when started.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: Figures 13-14 and section 5.3, property 5.
 pub enum Drive {
     /// Run at the axis speed in this direction until stopped.
     Velocity(Direction),
@@ -136,6 +142,8 @@ pub struct AxisStatus {
 }
 
 /// The wheelbase module: two axes with cached parameters, start, stop and status.
+///
+/// Report: sections 6.2.1-6.2.2 and footnote 7.
 pub trait Wheelbase: ErrorType {
     /// Sets one parameter on the module (an RPC on a real robot).
     fn write_param(&mut self, param: Param, value: f32) -> Result<(), Self::Error>;

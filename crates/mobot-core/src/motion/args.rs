@@ -3,7 +3,7 @@
 use super::MotionKind;
 use crate::bus::{Direction, Drive};
 use crate::defaults::Defaults;
-use crate::error::{finite, positive, ArgError};
+use crate::error::{ArgError, finite, positive};
 
 /// Figure 14's `'on-exit`: what to do when the motion ends without an impediment.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -18,6 +18,8 @@ pub enum OnExit {
 
 /// The keywords given to one call of `translate` or `rotate`; `None` means "use the default".
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: Figure 14.
 pub struct MotionArgs {
     /// Which motion.
     pub kind: MotionKind,
@@ -38,7 +40,15 @@ pub struct MotionArgs {
 impl MotionArgs {
     /// No keywords: every value from the defaults.
     pub const fn new(kind: MotionKind) -> MotionArgs {
-        MotionArgs { kind, by: None, vel: None, accel: None, dir: None, torque: None, on_exit: OnExit::Stop }
+        MotionArgs {
+            kind,
+            by: None,
+            vel: None,
+            accel: None,
+            dir: None,
+            torque: None,
+            on_exit: OnExit::Stop,
+        }
     }
 
     /// Fills in the defaults and checks every value. Nothing is sent to the bus before this
@@ -58,7 +68,10 @@ impl MotionArgs {
             vel: positive(name("vel", "rotate_vel"), self.vel.unwrap_or(d.vel))?,
             accel: positive(name("accel", "rotate_accel"), self.accel.unwrap_or(d.accel))?,
             dir: self.dir.unwrap_or(d.dir),
-            torque: positive(name("torque", "rotate_torque"), self.torque.unwrap_or(d.torque))?,
+            torque: positive(
+                name("torque", "rotate_torque"),
+                self.torque.unwrap_or(d.torque),
+            )?,
             on_exit: self.on_exit,
         })
     }
@@ -66,6 +79,8 @@ impl MotionArgs {
 
 /// A motion's keywords with every default filled in and every value checked.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: Figures 13-14.
 pub struct Resolved {
     /// Which motion.
     pub kind: MotionKind,

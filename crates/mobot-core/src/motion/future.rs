@@ -17,6 +17,8 @@ pin_project! {
     /// poll, evaluates its predicate from the next tick on, once per control tick. Dropping it before it ends stops the axis
     /// (unless `'on-exit` says to leave it running).
     #[must_use = "a motion does nothing unless awaited"]
+    ///
+    /// Report: section 6.2.1 and Figures 13-14.
     pub struct Motion<'r, B: Bus, U> {
         robot: &'r Robot<B>,
         args: MotionArgs,
@@ -36,7 +38,13 @@ pin_project! {
 
 impl<'r, B: Bus> Motion<'r, B, NoUntil> {
     pub(crate) fn new(robot: &'r Robot<B>, kind: MotionKind) -> Self {
-        Motion { robot, args: MotionArgs::new(kind), until: NoUntil, run: None, ended: false }
+        Motion {
+            robot,
+            args: MotionArgs::new(kind),
+            until: NoUntil,
+            run: None,
+            ended: false,
+        }
     }
 }
 
@@ -79,7 +87,10 @@ impl<'r, B: Bus, U: Until> Motion<'r, B, U> {
 
     /// Every keyword at once (keeps the `'until` given separately).
     pub fn args(mut self, args: MotionArgs) -> Self {
-        self.args = MotionArgs { kind: self.args.kind, ..args };
+        self.args = MotionArgs {
+            kind: self.args.kind,
+            ..args
+        };
         self
     }
 
@@ -92,12 +103,21 @@ impl<'r, B: Bus, U: Until> Motion<'r, B, U> {
         V: Verdict,
     {
         // Not started yet, so dropping `self` cancels nothing.
-        Motion { robot: self.robot, args: self.args, until: UntilFn(predicate), run: None, ended: false }
+        Motion {
+            robot: self.robot,
+            args: self.args,
+            until: UntilFn(predicate),
+            run: None,
+            ended: false,
+        }
     }
 
     /// The combined termination predicate this call will run with (Figure 13's right column).
     pub fn termination(&self) -> Termination {
-        Termination { user: U::GIVEN, by: self.args.by.is_some() }
+        Termination {
+            user: U::GIVEN,
+            by: self.args.by.is_some(),
+        }
     }
 
     /// The keywords given so far.
@@ -129,7 +149,9 @@ impl<B: Bus, U: Until> Future for Motion<'_, B, U> {
                 }
             };
         }
-        let Some(run) = this.run.as_mut() else { return Poll::Pending };
+        let Some(run) = this.run.as_mut() else {
+            return Poll::Pending;
+        };
         let out = run.poll(this.robot, this.until);
         if out.is_ready() {
             *this.ended = true;

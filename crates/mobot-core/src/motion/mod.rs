@@ -13,4 +13,6 @@ pub use status::{MotionKind, MotionStatus, Outcome};
 pub use termination::{Ending, Term, Termination};
 
 /// What awaiting a motion gives: its outcome, or why it has none.
+///
+/// Report: Figures 12, 13 and 17.
 pub type MotionResult<T, E> = Result<Outcome<T>, crate::error::MotionError<E>>;

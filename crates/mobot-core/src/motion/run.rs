@@ -18,6 +18,8 @@ use crate::units::Instant;
 ///
 /// [`cancel`]: MotionRun::cancel
 #[derive(Debug, PartialEq)]
+///
+/// Report: section 6.2.1 ("motion control functions represent sensor-based control loops").
 pub struct MotionRun {
     resolved: Resolved,
     termination: Termination,
@@ -29,7 +31,11 @@ pub struct MotionRun {
 impl MotionRun {
     /// Resolves `args` against the robot's defaults, claims the axis, writes the parameters
     /// through the cache and starts the axis. A bad argument fails here and nothing moves.
-    pub fn start<B: Bus>(robot: &Robot<B>, args: &MotionArgs, until_given: bool) -> Result<MotionRun, MotionError<B::Error>> {
+    pub fn start<B: Bus>(
+        robot: &Robot<B>,
+        args: &MotionArgs,
+        until_given: bool,
+    ) -> Result<MotionRun, MotionError<B::Error>> {
         let resolved = args.resolve(&robot.defaults()).map_err(MotionError::Arg)?;
         let axis = resolved.kind.axis();
         if !robot.claim(axis) {
@@ -48,9 +54,21 @@ impl MotionRun {
         robot.report_write_out();
         match started {
             Ok(at) => {
-                robot.emit(Event::MotionStarted { at, motion: resolved.kind });
-                let termination = Termination { user: until_given, by: resolved.by.is_some() };
-                Ok(MotionRun { resolved, termination, started: at, ticks: 0, active: true })
+                robot.emit(Event::MotionStarted {
+                    at,
+                    motion: resolved.kind,
+                });
+                let termination = Termination {
+                    user: until_given,
+                    by: resolved.by.is_some(),
+                };
+                Ok(MotionRun {
+                    resolved,
+                    termination,
+                    started: at,
+                    ticks: 0,
+                    active: true,
+                })
             }
             Err(e) => {
                 robot.release(axis);
@@ -101,7 +119,11 @@ impl MotionRun {
 
     /// One control tick: reads the status, evaluates the combined predicate (calling `until` with
     /// no bus borrow held, so it may read sensors itself), and ends the motion if it says so.
-    pub fn poll<B: Bus, U: Until>(&mut self, robot: &Robot<B>, until: &mut U) -> Poll<MotionResult<U::Value, B::Error>> {
+    pub fn poll<B: Bus, U: Until>(
+        &mut self,
+        robot: &Robot<B>,
+        until: &mut U,
+    ) -> Poll<MotionResult<U::Value, B::Error>> {
         if !self.active {
             return Poll::Pending;
         }
@@ -109,7 +131,11 @@ impl MotionRun {
             Ok((status, false)) => status,
             Ok((status, true)) => {
                 let stopped = self.stop_axis(robot);
-                return Poll::Ready(self.finish(robot, EndKind::Error, stopped.and(Err(MotionError::ModuleReset(status)))));
+                return Poll::Ready(self.finish(
+                    robot,
+                    EndKind::Error,
+                    stopped.and(Err(MotionError::ModuleReset(status))),
+                ));
             }
             Err(e) => {
                 // Best effort: the bus just failed, but the axis must not run on unowned.
@@ -120,8 +146,12 @@ impl MotionRun {
         self.ticks = self.ticks.saturating_add(1);
         match self.termination.decide(until, &status) {
             None => Poll::Pending,
-            Some(Ending::Until(v)) => Poll::Ready(self.exit(robot, EndKind::Until, Outcome::Until(v))),
-            Some(Ending::Stopped) => Poll::Ready(self.exit(robot, EndKind::Completed, Outcome::Completed)),
+            Some(Ending::Until(v)) => {
+                Poll::Ready(self.exit(robot, EndKind::Until, Outcome::Until(v)))
+            }
+            Some(Ending::Stopped) => {
+                Poll::Ready(self.exit(robot, EndKind::Completed, Outcome::Completed))
+            }
             Some(Ending::Impediment) => Poll::Ready(self.impediment(robot, status)),
         }
     }
@@ -136,10 +166,17 @@ impl MotionRun {
     }
 
     fn stop_axis<B: Bus>(&self, robot: &Robot<B>) -> Result<(), MotionError<B::Error>> {
-        robot.with_bus(|bus| bus.stop(self.resolved.kind.axis())).map_err(MotionError::Bus)
+        robot
+            .with_bus(|bus| bus.stop(self.resolved.kind.axis()))
+            .map_err(MotionError::Bus)
     }
 
-    fn exit<B: Bus, T>(&mut self, robot: &Robot<B>, end: EndKind, outcome: Outcome<T>) -> MotionResult<T, B::Error> {
+    fn exit<B: Bus, T>(
+        &mut self,
+        robot: &Robot<B>,
+        end: EndKind,
+        outcome: Outcome<T>,
+    ) -> MotionResult<T, B::Error> {
         let stopped = match self.resolved.on_exit {
             super::OnExit::Stop => self.stop_axis(robot),
             super::OnExit::Continue => Ok(()),
@@ -149,7 +186,11 @@ impl MotionRun {
 
     /// The impediment path: stop the axis (always, whatever the handler says), log, and let the
     /// handler (or `tolerate_impediments`) decide the result.
-    fn impediment<B: Bus, T>(&mut self, robot: &Robot<B>, status: MotionStatus) -> MotionResult<T, B::Error> {
+    fn impediment<B: Bus, T>(
+        &mut self,
+        robot: &Robot<B>,
+        status: MotionStatus,
+    ) -> MotionResult<T, B::Error> {
         let stopped = self.stop_axis(robot);
         let at = self.started + status.time;
         robot.emit(Event::Impediment { at, status });
@@ -161,12 +202,21 @@ impl MotionRun {
         self.finish(robot, EndKind::Impediment, result)
     }
 
-    fn finish<B: Bus, T>(&mut self, robot: &Robot<B>, end: EndKind, result: Result<T, MotionError<B::Error>>) -> Result<T, MotionError<B::Error>> {
+    fn finish<B: Bus, T>(
+        &mut self,
+        robot: &Robot<B>,
+        end: EndKind,
+        result: Result<T, MotionError<B::Error>>,
+    ) -> Result<T, MotionError<B::Error>> {
         self.active = false;
         robot.release(self.resolved.kind.axis());
         // The time of the end: the last status's if the clock cannot be read now.
         let at = robot.now().unwrap_or(self.started);
-        robot.emit(Event::MotionEnded { at, motion: self.resolved.kind, end });
+        robot.emit(Event::MotionEnded {
+            at,
+            motion: self.resolved.kind,
+            end,
+        });
         result
     }
 }

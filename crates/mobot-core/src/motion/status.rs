@@ -5,6 +5,8 @@ use crate::units::Seconds;
 
 /// Which motion function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+///
+/// Report: Figure 13.
 pub enum MotionKind {
     /// `translate`: along the heading, in mm.
     Translate,
@@ -62,6 +64,8 @@ pub struct MotionStatus {
 
 /// How a motion ended, when it ended without an error.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: Figures 12, 13 and 17.
 pub enum Outcome<T> {
     /// The `'until` predicate stopped it with this value.
     Until(T),

@@ -11,6 +11,8 @@ use crate::predicate::Until;
 
 /// One term of the combined predicate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: Figure 13.
 pub enum Term {
     /// `(impediment?)`: the motors stalled.
     Impediment,
@@ -22,6 +24,8 @@ pub enum Term {
 
 /// Why the combined predicate ended the motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: Figure 13.
 pub enum Ending<T> {
     /// `(impediment?)` fired: the impediment handler decides what happens.
     Impediment,
@@ -33,6 +37,8 @@ pub enum Ending<T> {
 
 /// The combined predicate of one motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: Figure 13.
 pub struct Termination {
     /// Whether `'until` was given.
     pub user: bool,
@@ -43,11 +49,19 @@ pub struct Termination {
 impl Termination {
     /// Its terms in evaluation order (Figure 13's right-hand column); unused slots are `None`.
     pub fn terms(&self) -> [Option<Term>; 3] {
-        [Some(Term::Impediment), self.user.then_some(Term::User), self.by.then_some(Term::Stopped)]
+        [
+            Some(Term::Impediment),
+            self.user.then_some(Term::User),
+            self.by.then_some(Term::Stopped),
+        ]
     }
 
     /// Evaluates it on `status`, calling `until` only if the motion has not stalled.
-    pub fn decide<U: Until>(&self, until: &mut U, status: &MotionStatus) -> Option<Ending<U::Value>> {
+    pub fn decide<U: Until>(
+        &self,
+        until: &mut U,
+        status: &MotionStatus,
+    ) -> Option<Ending<U::Value>> {
         if status.stalled {
             return Some(Ending::Impediment);
         }

@@ -11,6 +11,8 @@ use pin_project_lite::pin_project;
 pin_project! {
     /// Both futures, polled each tick until both are done.
     #[must_use = "futures do nothing unless awaited"]
+    ///
+    /// Report: sections 5.1 and 5.3.1 (parallel composition).
     pub struct Join<A: Future, B: Future> {
         #[pin]
         a: A,
@@ -22,8 +24,15 @@ pin_project! {
 }
 
 /// `a ∥ b`: runs both in the same task, `a` first each tick; ready with both results.
+///
+/// Report: section 5.1, equation (1): (SPR) = (align) + (prim-push), composed in parallel.
 pub fn join<A: Future, B: Future>(a: A, b: B) -> Join<A, B> {
-    Join { a, b, a_out: None, b_out: None }
+    Join {
+        a,
+        b,
+        a_out: None,
+        b_out: None,
+    }
 }
 
 impl<A: Future, B: Future> Future for Join<A, B> {
@@ -51,6 +60,8 @@ impl<A: Future, B: Future> Future for Join<A, B> {
 
 /// Which side of a [`race`] ended first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 5.2.
 pub enum Either<A, B> {
     /// The first future.
     Left(A),
@@ -61,6 +72,8 @@ pub enum Either<A, B> {
 pin_project! {
     /// Two futures, until the first is done.
     #[must_use = "futures do nothing unless awaited"]
+    ///
+    /// Report: section 5.2 (graze: a guarded move against a detector).
     pub struct Race<A, B> {
         #[pin]
         a: A,
@@ -71,6 +84,8 @@ pin_project! {
 
 /// Runs both, `a` first each tick; ready with whichever ends first. The other is dropped with
 /// the race (a dropped motion stops its axis).
+///
+/// Report: section 5.2.
 pub fn race<A: Future, B: Future>(a: A, b: B) -> Race<A, B> {
     Race { a, b }
 }

@@ -9,10 +9,14 @@ use super::{Task, TaskExit};
 
 /// A task's slot number, in spawn order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+///
+/// Report: section 6.
 pub struct TaskId(pub u8);
 
 /// The task set is full.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// Report: section 6 (fixed memory: "a fixed upper bound").
 pub struct Full {
     /// Its capacity.
     pub capacity: usize,
@@ -26,6 +30,8 @@ impl fmt::Display for Full {
 
 /// Where a task is.
 #[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Report: section 6.1.
 pub enum TaskState {
     /// Still running.
     Running,
@@ -40,6 +46,8 @@ enum Slot<'a> {
 }
 
 /// Up to `N` tasks of one robot.
+///
+/// Report: section 6 ("light-weight processes (threads) implemented using continuations").
 pub struct Tasks<'a, const N: usize> {
     slots: [Slot<'a>; N],
 }
@@ -48,13 +56,19 @@ impl<'a, const N: usize> Tasks<'a, N> {
     /// An empty set.
     pub const fn new() -> Self {
         const { assert!(N <= 256, "a task set holds at most 256 tasks (ids are u8)") };
-        Tasks { slots: [const { Slot::Free }; N] }
+        Tasks {
+            slots: [const { Slot::Free }; N],
+        }
     }
 
     /// Adds a task in the lowest free slot; it is polled from the next tick on, in slot order
     /// (so after every task spawned before it, unless a slot below was reaped).
     pub fn spawn(&mut self, task: Pin<&'a mut (dyn Task + 'a)>) -> Result<TaskId, Full> {
-        let free = self.slots.iter().position(|s| matches!(s, Slot::Free)).ok_or(Full { capacity: N })?;
+        let free = self
+            .slots
+            .iter()
+            .position(|s| matches!(s, Slot::Free))
+            .ok_or(Full { capacity: N })?;
         self.slots[free] = Slot::Running(task);
         Ok(TaskId(free as u8))
     }
@@ -86,7 +100,10 @@ impl<'a, const N: usize> Tasks<'a, N> {
 
     /// How many tasks are running.
     pub fn running(&self) -> usize {
-        self.slots.iter().filter(|s| matches!(s, Slot::Running(_))).count()
+        self.slots
+            .iter()
+            .filter(|s| matches!(s, Slot::Running(_)))
+            .count()
     }
 
     /// Frees the slot of a finished task so it can be reused; returns its result.

@@ -10,8 +10,8 @@ mod sync;
 mod time;
 
 pub use button::button_action;
-pub use compose::{join, race, Either, Join, Race};
+pub use compose::{Either, Join, Race, join, race};
 pub use executor::{Full, TaskId, TaskState, Tasks};
 pub use output::{Fault, Task, TaskExit, TaskOutput};
-pub use sync::{wait_until, Lock, LockGuard, Signal, WaitUntil};
+pub use sync::{Lock, LockGuard, Signal, WaitUntil, wait_until};
 pub use time::{NextTick, Sleep};

@@ -10,12 +10,18 @@ use crate::bus::{Error, ErrorKind};
 use crate::error::MotionError;
 
 /// Why a task failed: a motion error with the bus error reduced to its kind.
+///
+/// Report: section 6.3.
 pub type Fault = MotionError<ErrorKind>;
 
 /// How a task ended.
+///
+/// Report: section 6.3.
 pub type TaskExit = Result<(), Fault>;
 
 /// A task's return value, as the executor records it.
+///
+/// Report: section 6.
 pub trait TaskOutput {
     /// The summary.
     fn into_exit(self) -> TaskExit;
@@ -46,6 +52,8 @@ impl<T, E: Error> TaskOutput for Result<T, E> {
 }
 
 /// Anything the executor can poll: every future whose output is a [`TaskOutput`].
+///
+/// Report: section 6.
 pub trait Task {
     /// Polls it once.
     fn poll_task(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<TaskExit>;

@@ -10,6 +10,8 @@ use core::task::{Context, Poll};
 
 /// A value one task hands to another: `signal` stores it, `wait` takes it (the latest wins).
 #[derive(Debug, Default)]
+///
+/// Report: section 6 ("locks and condition variables provide synchronization").
 pub struct Signal<T: Copy> {
     value: Cell<Option<T>>,
 }
@@ -17,7 +19,9 @@ pub struct Signal<T: Copy> {
 impl<T: Copy> Signal<T> {
     /// An empty signal.
     pub const fn new() -> Self {
-        Signal { value: Cell::new(None) }
+        Signal {
+            value: Cell::new(None),
+        }
     }
 
     /// Stores `value`, replacing any not yet taken.
@@ -46,6 +50,8 @@ impl<T: Copy> Signal<T> {
 
 /// A lock around a value: `lock().await` waits until no other task holds it.
 #[derive(Debug, Default)]
+///
+/// Report: section 6.
 pub struct Lock<T> {
     value: RefCell<T>,
 }
@@ -53,7 +59,9 @@ pub struct Lock<T> {
 impl<T> Lock<T> {
     /// A lock around `value`.
     pub const fn new(value: T) -> Self {
-        Lock { value: RefCell::new(value) }
+        Lock {
+            value: RefCell::new(value),
+        }
     }
 
     /// Takes the lock now if it is free.
@@ -77,6 +85,8 @@ impl<T> Lock<T> {
 
 /// A held [`Lock`]; holding it across `.await` is what it is for.
 #[derive(Debug)]
+///
+/// Report: section 6.
 pub struct LockGuard<'a, T>(RefMut<'a, T>);
 
 impl<T> Deref for LockGuard<'_, T> {
@@ -94,12 +104,16 @@ impl<T> DerefMut for LockGuard<'_, T> {
 
 /// A condition wait: ready at the first tick at which `condition` holds.
 #[must_use = "futures do nothing unless awaited"]
+///
+/// Report: section 6.
 pub struct WaitUntil<F> {
     condition: F,
 }
 
 /// Waits until `condition()` is true, checking once per tick (a condition variable whose
 /// notification is the tick).
+///
+/// Report: section 6.
 pub fn wait_until<F: FnMut() -> bool>(condition: F) -> WaitUntil<F> {
     WaitUntil { condition }
 }
@@ -107,6 +121,10 @@ pub fn wait_until<F: FnMut() -> bool>(condition: F) -> WaitUntil<F> {
 impl<F: FnMut() -> bool + Unpin> Future for WaitUntil<F> {
     type Output = ();
     fn poll(mut self: Pin<&mut Self>, _cx: &mut Context<'_>) -> Poll<()> {
-        if (self.condition)() { Poll::Ready(()) } else { Poll::Pending }
+        if (self.condition)() {
+            Poll::Ready(())
+        } else {
+            Poll::Pending
+        }
     }
 }

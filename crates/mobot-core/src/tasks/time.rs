@@ -13,6 +13,8 @@ use crate::units::{Instant, Seconds};
 /// clock at the first poll, and never in the tick it was first polled in (so a loop of sleeps
 /// cannot spin). A NaN, infinite or negative duration is an argument error at the first poll.
 #[must_use = "futures do nothing unless awaited"]
+///
+/// Report: section 6.1 ("the robot may stop and think").
 pub struct Sleep<'r, B: Bus> {
     robot: &'r Robot<B>,
     duration: Seconds,
@@ -21,7 +23,11 @@ pub struct Sleep<'r, B: Bus> {
 
 impl<'r, B: Bus> Sleep<'r, B> {
     pub(crate) fn new(robot: &'r Robot<B>, duration: Seconds) -> Self {
-        Sleep { robot, duration, deadline: None }
+        Sleep {
+            robot,
+            duration,
+            deadline: None,
+        }
     }
 }
 
@@ -36,8 +42,16 @@ impl<B: Bus> Future for Sleep<'_, B> {
             None => {
                 let d = self.duration.0;
                 if !d.is_finite() || d < 0.0 {
-                    let problem = if d.is_finite() { Problem::Negative } else { Problem::NotFinite };
-                    return Poll::Ready(Err(MotionError::Arg(ArgError { name: "seconds", problem, value: d })));
+                    let problem = if d.is_finite() {
+                        Problem::Negative
+                    } else {
+                        Problem::NotFinite
+                    };
+                    return Poll::Ready(Err(MotionError::Arg(ArgError {
+                        name: "seconds",
+                        problem,
+                        value: d,
+                    })));
                 }
                 self.deadline = Some(now + self.duration);
                 Poll::Pending
@@ -51,6 +65,8 @@ impl<B: Bus> Future for Sleep<'_, B> {
 /// Ready at the next tick: one yield to the other tasks.
 #[derive(Debug, Default)]
 #[must_use = "futures do nothing unless awaited"]
+///
+/// Report: section 6.
 pub struct NextTick {
     yielded: bool,
 }

@@ -6,9 +6,9 @@ use core::future::Future;
 use core::pin::Pin;
 use core::task::{Context, Poll, Waker};
 
+use mobot_core::Robot;
 use mobot_core::mock::MockBus;
 use mobot_core::units::Seconds;
-use mobot_core::Robot;
 
 pub const DT: Seconds = Seconds(0.01);
 
@@ -52,6 +52,10 @@ pub fn drive<F: Future>(
 }
 
 /// Drives to completion without interference.
-pub fn finish<F: Future>(robot: &Robot<MockBus>, fut: Pin<&mut F>, ticks: u32) -> Option<(u32, F::Output)> {
+pub fn finish<F: Future>(
+    robot: &Robot<MockBus>,
+    fut: Pin<&mut F>,
+    ticks: u32,
+) -> Option<(u32, F::Output)> {
     drive(robot, fut, ticks, |_, _| {})
 }
