@@ -3,8 +3,9 @@
 //!
 //! This layer is the physics: [`World`] (SI units inside: metres, kilograms, seconds, radians),
 //! objects with floor friction from a pressure distribution ([`friction`]), fixed walls, and the
-//! kinematic pusher probe used by the mechanics tests. Robots and the mobot-core bus come later,
-//! as does the public millimetre/degree edge.
+//! kinematic pusher probe used by the mechanics tests, and simulated robots ([`robot`]: TOMMY,
+//! LILY and CAMEL presets) whose [`SimBus`] implements every mobot-core bus trait in the bus's
+//! millimetres and degrees.
 //!
 //! Contact friction: every collider uses rapier's `Min` combine rule, so a contact's μ is the
 //! smaller of its two surfaces'. Robot and pusher surfaces default to [`GRIPPY`] (μ = 10), which
@@ -14,12 +15,18 @@
 pub mod error;
 pub mod friction;
 pub mod rng;
+pub mod robot;
 pub mod shapes;
 pub mod world;
 
 pub use error::{BlowUp, BlowUpCause, SimError};
 pub use friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams, Support};
 pub use rng::SeededStream;
+pub use robot::{
+    ALIGN_TOLERANCE, BumperSwitch, Chassis, EncoderNoise, MotorReading, POWER_ON, RING_SWITCHES,
+    RobotSpec, SimBus, SonarSpec, SonarUnit, TOMMY_MASS, blade_of_switches, ring_align_angle,
+    ring_of_switches, ring_travel_for_align,
+};
 pub use shapes::{COUCH_SIZE, DEFAULT_SUPPORT_POINTS, FILE_CABINET_SIZE, ROBOT_DIAMETER, Shape};
 pub use world::{
     BodyId, BodyKind, GRIPPY, ObjectSpec, Pose, PusherSpec, STANDARD_GRAVITY, Twist, WallSpec,

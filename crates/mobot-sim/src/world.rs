@@ -5,7 +5,13 @@ use rapier2d::prelude::*;
 
 use crate::error::{BlowUp, BlowUpCause, SimError};
 use crate::friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams};
+use std::sync::{Arc, Mutex};
+
+use mobot_core::bus::BumperMask;
+use mobot_core::units::Instant;
+
 use crate::rng::SeededStream;
+use crate::robot::{Chassis, RobotModule, RobotSpec, SimBus};
 use crate::shapes::{DEFAULT_SUPPORT_POINTS, Shape};
 
 /// Friction of robot and pusher surfaces unless set otherwise: so grippy that, under the `Min`
@@ -50,6 +56,8 @@ pub enum BodyKind {
     Wall,
     /// A kinematic probe disc that moves exactly as commanded.
     Pusher,
+    /// A simulated robot: a dynamic disc driven by its wheels' servos (see [`crate::robot`]).
+    Robot,
 }
 
 /// World settings.
@@ -178,6 +186,8 @@ struct Body {
     /// Unwrapped cumulative rotation since insertion, radians.
     turned: f64,
     last_rot: [f64; 2],
+    /// A robot's modules, shared with its [`SimBus`] handles.
+    robot: Option<Arc<Mutex<RobotModule>>>,
 }
 
 /// The physical world: rapier2d seen from above (no gravity in the plane) with floor friction from
@@ -372,6 +382,7 @@ impl World {
             torque: 0.0,
             turned: 0.0,
             last_rot: [rot.cos() as f64, rot.sin() as f64],
+            robot: None,
         });
         BodyId(self.bodies.len() - 1)
     }
@@ -509,6 +520,138 @@ impl World {
         Ok(self.push_body(name, BodyKind::Pusher, handle, None, 0.0, 0.0, [0.0; 2]))
     }
 
+    /// Adds a robot at `pose` (centre and heading) and returns its body and a [`SimBus`] handle
+    /// on its modules (clone it for more handles). Its noise streams derive from the world's
+    /// seed and the body's index.
+    pub fn add_robot(
+        &mut self,
+        name: &str,
+        spec: &RobotSpec,
+        pose: Pose,
+    ) -> Result<(BodyId, SimBus), SimError> {
+        self.check_name(name)?;
+        spec.validate().map_err(|r| invalid("robot spec", r))?;
+        check_pose(pose)?;
+        let rb = RigidBodyBuilder::dynamic()
+            .pose(RPose::new(v32([pose.x, pose.y]), pose.theta as f32))
+            .can_sleep(false)
+            .additional_mass_properties(MassProperties::new(
+                RVec::ZERO,
+                spec.mass as f32,
+                spec.inertia as f32,
+            ))
+            .build();
+        let handle = self.physics.bodies.insert(rb);
+        let c = match spec.chassis {
+            Chassis::Disc { radius } => ColliderBuilder::ball(radius as f32),
+            Chassis::Rectangle { length, width } => {
+                ColliderBuilder::cuboid((length / 2.0) as f32, (width / 2.0) as f32)
+            }
+        };
+        let c = c
+            .density(0.0)
+            .friction(spec.surface_friction as f32)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0)
+            .restitution_combine_rule(CoefficientCombineRule::Min)
+            .build();
+        self.physics
+            .colliders
+            .insert_with_parent(c, handle, &mut self.physics.bodies);
+        let index = self.bodies.len();
+        let module = RobotModule::new(
+            spec.clone(),
+            self.config.seed,
+            index,
+            [pose.x, pose.y, pose.theta],
+            self.instant(),
+        );
+        let module = Arc::new(Mutex::new(module));
+        let id = self.push_body(
+            name,
+            BodyKind::Robot,
+            handle,
+            None,
+            spec.mass,
+            spec.inertia,
+            [0.0; 2],
+        );
+        self.bodies[id.0].robot = Some(module.clone());
+        // First sample, so the bus reads sensible values before the first step (the broad phase
+        // only knows colliders after a step, so the bumpers and sonar read nothing yet).
+        self.sense_robots_from(id.0, id.0 + 1);
+        Ok((id, SimBus::new(module, id)))
+    }
+
+    /// Another handle on robot `id`'s modules.
+    pub fn robot_bus(&self, id: BodyId) -> Result<SimBus, SimError> {
+        let b = self.body(id)?;
+        match &b.robot {
+            Some(m) => Ok(SimBus::new(m.clone(), id)),
+            None => Err(SimError::WrongKind {
+                body: id,
+                expected: "robot",
+            }),
+        }
+    }
+
+    /// Simulated time as a bus [`Instant`] (whole microseconds).
+    pub fn instant(&self) -> Instant {
+        Instant(libm::round(self.time * 1e6) as u64)
+    }
+
+    /// Samples the sensors of robots in `bodies[from..to]` after a step.
+    fn sense_robots_from(&self, from: usize, to: usize) {
+        let now = self.instant();
+        let dt = self.dt;
+        let steps = self.steps;
+        for b in &self.bodies[from..to] {
+            let Some(module) = &b.robot else { continue };
+            let mut m = module.lock().unwrap_or_else(|e| e.into_inner());
+            let rb = &self.physics.bodies[b.handle];
+            let t = rb.translation();
+            let (tx, ty) = (t.x as f64, t.y as f64);
+            let r = rb.rotation();
+            let (c, s) = (r.cos() as f64, r.sin() as f64);
+            let to_world = |p: [f64; 2]| [tx + c * p[0] - s * p[1], ty + s * p[0] + c * p[1]];
+            let rot = |d: [f64; 2]| [c * d[0] - s * d[1], s * d[0] + c * d[1]];
+            let filter = QueryFilter::default()
+                .exclude_rigid_body(b.handle)
+                .exclude_sensors();
+            let mut mask = BumperMask::NONE;
+            for (k, sw) in m.spec.switches.iter().enumerate() {
+                let ray = Ray::new(v32(to_world(sw.base)), v32(rot(sw.direction)));
+                if self
+                    .physics
+                    .cast_ray(&ray, sw.travel as f32, true, filter)
+                    .is_some()
+                {
+                    mask = BumperMask(mask.0 | (1 << k));
+                }
+            }
+            // Sonar: unit k pings when the step count passes its slot in the ring's period.
+            let sonar = &m.spec.sonar;
+            let n = sonar.units.len();
+            let period_steps = libm::round(sonar.period / dt).max(1.0) as u64;
+            let mut pings: Vec<(usize, Option<f64>)> = Vec::new();
+            for (k, u) in sonar.units.iter().enumerate() {
+                let offset = (k as u64 * period_steps) / n.max(1) as u64;
+                if steps % period_steps != offset {
+                    continue;
+                }
+                let (sb, cb) = (libm::sin(u.bearing), libm::cos(u.bearing));
+                let ray = Ray::new(v32(to_world(u.origin)), v32(rot([cb, sb])));
+                let hit = self
+                    .physics
+                    .cast_ray(&ray, sonar.max_range as f32, true, filter)
+                    .map(|(_, toi)| toi as f64)
+                    .filter(|&r| r >= sonar.min_range);
+                pings.push((k, hit));
+            }
+            m.sense([tx, ty, b.turned], dt, now, mask, &pings);
+        }
+    }
+
     /// Commands a pusher's velocity (m/s, world frame); it keeps it until told otherwise.
     pub fn set_pusher_velocity(&mut self, id: BodyId, v: [f64; 2]) -> Result<(), SimError> {
         let b = self.body(id)?;
@@ -593,8 +736,9 @@ impl World {
     }
 
     /// Sets a persistent external force (N, world frame, acting at the centre of mass) and torque
-    /// (N·m) on an object. It is folded into the floor-friction solve, so a load inside the limit
-    /// surface is held exactly. Not validated here: non-finite values are caught by `step`.
+    /// (N·m) on an object or a robot. On an object it is folded into the floor-friction solve, so
+    /// a load inside the limit surface is held exactly; on a robot it acts before its wheels and
+    /// servos do. Not validated here: non-finite values are caught by `step`.
     pub fn set_external_force(
         &mut self,
         id: BodyId,
@@ -602,10 +746,10 @@ impl World {
         torque: f64,
     ) -> Result<(), SimError> {
         let b = self.body_mut(id)?;
-        if b.kind != BodyKind::Object {
+        if !matches!(b.kind, BodyKind::Object | BodyKind::Robot) {
             return Err(SimError::WrongKind {
                 body: id,
-                expected: "object",
+                expected: "object or robot",
             });
         }
         b.force = force;
@@ -778,6 +922,21 @@ impl World {
                 rb.set_angvel(out[2] as f32, true);
             }
         }
+        for b in self.bodies.iter() {
+            let Some(module) = &b.robot else {
+                continue;
+            };
+            let mut m = module.lock().unwrap_or_else(|e| e.into_inner());
+            let rb = &mut self.physics.bodies[b.handle];
+            let r = rb.rotation();
+            let heading = [r.cos() as f64, r.sin() as f64];
+            let v = rb.linvel();
+            let vel = [v.x as f64, v.y as f64, rb.angvel() as f64];
+            let ext = [b.force[0], b.force[1], b.torque];
+            let out = m.actuate(heading, vel, ext, dt, g);
+            rb.set_linvel(v32([out[0], out[1]]), true);
+            rb.set_angvel(out[2] as f32, true);
+        }
         self.physics.step();
         self.steps += 1;
         self.time = self.steps as f64 * dt;
@@ -805,6 +964,7 @@ impl World {
             b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
             b.last_rot = now;
         }
+        self.sense_robots_from(0, self.bodies.len());
         Ok(())
     }
 
@@ -848,6 +1008,10 @@ impl World {
                     h.u64(l[1].to_bits());
                 }
                 h.u64(f.drift_state().unwrap_or(0));
+            }
+            if let Some(m) = &b.robot {
+                let m = m.lock().unwrap_or_else(|e| e.into_inner());
+                m.hash_into(&mut |x| h.u64(x));
             }
         }
         h.finish()
