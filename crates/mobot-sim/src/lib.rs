@@ -14,8 +14,10 @@
 
 pub mod error;
 pub mod friction;
+pub mod load;
 pub mod rng;
 pub mod robot;
+pub mod scenario;
 pub mod shapes;
 pub mod world;
 

@@ -436,6 +436,34 @@ impl RobotSpec {
         }
     }
 
+    /// The `pusher` probe as a robot on the bus: a 20 mm disc that "moves as commanded regardless
+    /// of load" (the mechanics tests' probe): 1 kN per torque unit (180 kN at the default), so no
+    /// furniture stalls it, wheels that never slip sideways, perfect encoders, no sonar. A stall
+    /// still ends a motion when it meets something fixed.
+    pub fn pusher() -> Self {
+        let radius = 0.02;
+        let mass = 2.0;
+        let chassis = Chassis::Disc { radius };
+        Self {
+            model: "pusher",
+            chassis,
+            mass,
+            inertia: chassis.uniform_inertia(mass),
+            wheel_grip: 1.0e4,
+            turn_scrub: 0.0,
+            surface_friction: crate::world::GRIPPY,
+            newtons_per_unit: 1000.0,
+            newton_metres_per_unit: 1000.0 * radius,
+            stall_debounce: 0.1,
+            switches: ring_of_switches(RING_SWITCHES, radius, 0.002),
+            sonar: SonarSpec::ring(0, radius),
+            encoder_noise: EncoderNoise::NONE,
+            buttons: 3,
+            leds: 3,
+            power_on: POWER_ON,
+        }
+    }
+
     /// This spec with perfect encoders and noiseless sonar (for tests that need exact figures).
     pub fn noiseless(mut self) -> Self {
         self.encoder_noise = EncoderNoise::NONE;
@@ -534,6 +562,8 @@ struct AxisState {
     /// Measured velocity, SI.
     velocity: f64,
     v_ref: f64,
+    /// The servo's integral term, N or N·m: the load it has learnt to hold.
+    bias: f64,
     stalled: bool,
     done: bool,
     motor: MotorReading,
@@ -735,6 +765,7 @@ impl RobotModule {
                     a.done = true;
                     a.mode = Mode::Hold;
                     a.v_ref = 0.0;
+                    a.bias = 0.0;
                 }
             }
         }
@@ -754,12 +785,13 @@ impl RobotModule {
         for a in &mut self.axes {
             a.mode = Mode::Hold;
             a.v_ref = 0.0;
+            a.bias = 0.0;
         }
     }
 
     pub(crate) fn hash_into(&self, h: &mut impl FnMut(u64)) {
         for a in &self.axes {
-            for x in [a.position, a.velocity, a.v_ref, a.motor.effort] {
+            for x in [a.position, a.velocity, a.v_ref, a.bias, a.motor.effort] {
                 h(x.to_bits());
             }
         }
@@ -771,6 +803,9 @@ impl RobotModule {
         h(self.sonar_rng.state());
     }
 }
+
+/// Time constant of the servos' integral action, seconds.
+pub const SERVO_INTEGRAL_TIME: f64 = 0.02;
 
 /// One physics step of one axis's servo; returns the force (or torque) applied.
 #[allow(clippy::too_many_arguments)] // one servo's inputs, kept as plain numbers
@@ -813,7 +848,14 @@ fn servo(
         accel * dt
     };
     a.v_ref += (target - a.v_ref).clamp(-max_dv, max_dv);
-    let required = inertia * (a.v_ref - v) / dt;
+    // Proportional on the robot's own inertia (reach v_ref within the step), plus an integral
+    // term with time constant SERVO_INTEGRAL_TIME for the load it pushes: without it a slow push
+    // against a heavy object asks for only inertia·v/dt, neither moving it nor saturating (so it
+    // would never stall either); with it the servo holds its speed under load and a load beyond
+    // the limit saturates it.
+    let error = a.v_ref - v;
+    a.bias = (a.bias + inertia * error / SERVO_INTEGRAL_TIME).clamp(-limit, limit);
+    let required = inertia * error / dt + a.bias;
     let effort = required.clamp(-limit, limit);
     let saturated = required.abs() > limit;
     let running = matches!(a.mode, Mode::Velocity(_) | Mode::Distance(_));
@@ -833,6 +875,7 @@ fn servo(
         a.stalled = true;
         a.mode = Mode::Hold;
         a.v_ref = 0.0;
+        a.bias = 0.0;
     }
     effort
 }

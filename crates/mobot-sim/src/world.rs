@@ -203,6 +203,18 @@ pub struct World {
     poisoned: Option<BlowUp>,
 }
 
+impl std::fmt::Debug for World {
+    /// The time and the bodies by name; rapier's sets are left out.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = self.bodies.iter().map(|b| b.name.as_str()).collect();
+        f.debug_struct("World")
+            .field("time", &self.time)
+            .field("steps", &self.steps)
+            .field("bodies", &names)
+            .finish()
+    }
+}
+
 fn invalid(what: &'static str, reason: impl Into<String>) -> SimError {
     SimError::InvalidArgument {
         what,
@@ -808,6 +820,39 @@ impl World {
     /// The regime the floor-friction solve used on an object in the last step.
     pub fn friction_regime(&self, id: BodyId) -> Result<FrictionRegime, SimError> {
         Ok(self.floor_friction(id)?.last_regime())
+    }
+    /// Pairs of bodies whose shapes interpenetrate by more than `tolerance` metres, with the
+    /// depth, in body order (walls may meet walls). Used to refuse a start in which bodies overlap.
+    pub fn overlaps(&self, tolerance: f64) -> Vec<(BodyId, BodyId, f64)> {
+        let colliders = |b: &Body| self.physics.bodies[b.handle].colliders().to_vec();
+        let mut out = Vec::new();
+        for (i, a) in self.bodies.iter().enumerate() {
+            for (j, b) in self.bodies.iter().enumerate().skip(i + 1) {
+                if a.kind == BodyKind::Wall && b.kind == BodyKind::Wall {
+                    continue;
+                }
+                let mut deepest = 0.0f64;
+                for ca in colliders(a) {
+                    for cb in colliders(b) {
+                        let (ca, cb) = (&self.physics.colliders[ca], &self.physics.colliders[cb]);
+                        let contact = rapier2d::parry::query::contact(
+                            ca.position(),
+                            ca.shape(),
+                            cb.position(),
+                            cb.shape(),
+                            0.0,
+                        );
+                        if let Ok(Some(c)) = contact {
+                            deepest = deepest.max(-(c.dist as f64));
+                        }
+                    }
+                }
+                if deepest > tolerance {
+                    out.push((BodyId(i), BodyId(j), deepest));
+                }
+            }
+        }
+        out
     }
 
     /// Read-only access to the underlying rapier world (contacts, queries).

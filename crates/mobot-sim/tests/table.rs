@@ -108,14 +108,21 @@ fn couch_pushed_near_its_end_matches_exact_twist() {
     let (a, b, e) = (depth, len, 0.8);
     let (_, ratio) = exact_sticking(a, b, [-a / 2.0, e], [1.0, 0.0], [1.0, 0.0]);
     let mut rig = push_rig(a, b, e, 30.0, 0.5, (2.0 * ratio).max(1.0), 1000.0);
-    rig.world.set_pusher_velocity(rig.pusher, [0.03, 0.0]).unwrap();
+    rig.world
+        .set_pusher_velocity(rig.pusher, [0.03, 0.0])
+        .unwrap();
     rig.world.run_for(0.3).unwrap();
     let s0 = snap(&rig.world, rig.object, rig.pusher);
     rig.world.run_for(0.3).unwrap();
     let s1 = snap(&rig.world, rig.object, rig.pusher);
     let m = measure(&s0, &s1);
     let (want, _) = exact_sticking(a, b, [-a / 2.0, m.pusher_pos[1]], m.pusher_dir, [1.0, 0.0]);
-    let worst = (0..3).map(|k| (m.twist[k] - want[k]).abs() / want[k].abs()).fold(0.0, f64::max);
-    println!("couch: measured {:?} exact {:?} worst rel err {worst:.4}", m.twist, want);
+    let worst = (0..3)
+        .map(|k| (m.twist[k] - want[k]).abs() / want[k].abs())
+        .fold(0.0, f64::max);
+    println!(
+        "couch: measured {:?} exact {:?} worst rel err {worst:.4}",
+        m.twist, want
+    );
     assert!(worst < 0.03);
 }

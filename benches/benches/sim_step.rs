@@ -1,0 +1,250 @@
+//! `sim_step`: the simulated world in lockstep with the robots' cores (see BENCHMARKS.md).
+//!
+//! - `couch`: one control tick (10 physics steps at 1 kHz) of two TOMMYs pushing a couch, each
+//!   robot's core ticked once per control tick.
+//! - `scaling/N`: N robots among N/2 boxes, one physics step plus a core tick every 10th step,
+//!   for N = 8, 32, 128, 512.
+//! - every scene again as `bare/...`: a bare rapier world of the same bodies with the same
+//!   solver settings, the robots driven by setting their velocity: what our floor friction,
+//!   sensors, servos and cores cost on top of rapier.
+
+use std::pin::Pin;
+use std::time::Duration;
+
+use criterion::{BenchmarkId, Criterion, Throughput};
+use mobot_core::{Robot, Task, Tasks};
+use mobot_sim::{
+    COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, SimBus, World, WorldConfig,
+};
+use rapier2d::prelude::*;
+
+const STEPS_PER_TICK: u64 = 10;
+
+/// What every benchmarked robot runs: push forward at 100 mm/s, trapping impediments.
+async fn push(r: &Robot<SimBus>) {
+    loop {
+        let _ = r.tolerate_impediments(r.translate().vel(100.0)).await;
+    }
+}
+
+/// A scene: where the objects and robots start (metres, radians).
+struct Scene {
+    boxes: Vec<(Shape, f64, Pose)>,
+    robots: Vec<Pose>,
+}
+
+fn couch_scene() -> Scene {
+    let [len, depth] = COUCH_SIZE;
+    let r = ROBOT_DIAMETER / 2.0 + 0.005;
+    Scene {
+        boxes: vec![(
+            Shape::Couch,
+            30.0,
+            Pose {
+                x: 0.0,
+                y: 0.0,
+                theta: 0.0,
+            },
+        )],
+        robots: vec![
+            Pose {
+                x: -len / 3.0,
+                y: -depth / 2.0 - r,
+                theta: std::f64::consts::FRAC_PI_2,
+            },
+            Pose {
+                x: len / 3.0,
+                y: depth / 2.0 + r,
+                theta: -std::f64::consts::FRAC_PI_2,
+            },
+        ],
+    }
+}
+
+/// N robots in pairs, each pair pushing a 600 × 400 mm box from one side, pairs 3 m apart.
+fn scaling_scene(n: usize) -> Scene {
+    let mut s = Scene {
+        boxes: Vec::new(),
+        robots: Vec::new(),
+    };
+    let cols = ((n / 2) as f64).sqrt().ceil() as usize;
+    for k in 0..n / 2 {
+        let (cx, cy) = ((k % cols) as f64 * 3.0, (k / cols) as f64 * 3.0);
+        s.boxes.push((
+            Shape::Box {
+                width: 0.6,
+                depth: 0.4,
+            },
+            10.0,
+            Pose {
+                x: cx,
+                y: cy,
+                theta: 0.0,
+            },
+        ));
+        let y = cy - 0.2 - ROBOT_DIAMETER / 2.0 - 0.005;
+        s.robots.push(Pose {
+            x: cx - 0.16,
+            y,
+            theta: std::f64::consts::FRAC_PI_2,
+        });
+        s.robots.push(Pose {
+            x: cx + 0.16,
+            y,
+            theta: std::f64::consts::FRAC_PI_2,
+        });
+    }
+    s
+}
+
+fn build_world(scene: &Scene) -> (World, Vec<SimBus>) {
+    let mut w = World::new(WorldConfig::default()).expect("world");
+    for (i, (shape, mass, pose)) in scene.boxes.iter().enumerate() {
+        w.add_object(
+            &format!("box{i}"),
+            &ObjectSpec::new(shape.clone(), *mass),
+            *pose,
+        )
+        .expect("object");
+    }
+    let buses = scene
+        .robots
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            w.add_robot(&format!("robot{i}"), &RobotSpec::tommy(), *p)
+                .expect("robot")
+                .1
+        })
+        .collect();
+    (w, buses)
+}
+
+/// Our world: physics plus every robot's core, in lockstep.
+fn bench_ours(c: &mut Criterion, group: &str, id: BenchmarkId, scene: &Scene, steps: u64) {
+    let (mut world, buses) = build_world(scene);
+    let robots: Vec<Robot<SimBus>> = buses.into_iter().map(Robot::new).collect();
+    let mut programs: Vec<Pin<Box<dyn Task + '_>>> = robots
+        .iter()
+        .map(|r| Box::pin(push(r)) as Pin<Box<dyn Task>>)
+        .collect();
+    let mut tasks: Vec<Tasks<'_, 1>> = Vec::new();
+    for p in programs.iter_mut() {
+        let mut t = Tasks::new();
+        t.spawn(p.as_mut()).expect("capacity 1");
+        tasks.push(t);
+    }
+    let mut tick = || {
+        for t in tasks.iter_mut() {
+            t.tick();
+        }
+        world.step_n(STEPS_PER_TICK).expect("no blow-up");
+    };
+    for _ in 0..50 {
+        tick(); // settle into contact
+    }
+    let mut g = c.benchmark_group(group);
+    g.throughput(Throughput::Elements(scene.robots.len() as u64 * steps));
+    g.bench_function(id, |b| b.iter(&mut tick));
+    g.finish();
+}
+
+/// rapier alone: the same bodies, the same solver settings, robots given their velocity.
+fn bench_bare(c: &mut Criterion, group: &str, id: BenchmarkId, scene: &Scene, steps: u64) {
+    let cfg = WorldConfig::default();
+    let mut w = PhysicsWorld::new();
+    w.gravity = Vector::ZERO;
+    let p = &mut w.integration_parameters;
+    p.dt = (1.0 / cfg.physics_hz) as f32;
+    p.num_solver_iterations = cfg.solver_iterations;
+    p.num_internal_pgs_iterations = cfg.pgs_iterations;
+    p.contact_recycling = false;
+    for (shape, mass, pose) in &scene.boxes {
+        let (hw, hd) = match shape {
+            Shape::Box { width, depth } => (width / 2.0, depth / 2.0),
+            _ => (COUCH_SIZE[0] / 2.0, COUCH_SIZE[1] / 2.0),
+        };
+        let h = w.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(pose.x as f32, pose.y as f32))
+                .build(),
+        );
+        let col = ColliderBuilder::cuboid(hw as f32, hd as f32)
+            .mass(*mass as f32)
+            .build();
+        w.colliders.insert_with_parent(col, h, &mut w.bodies);
+    }
+    let mut robots = Vec::new();
+    for pose in &scene.robots {
+        let h = w.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(pose.x as f32, pose.y as f32))
+                .build(),
+        );
+        let col = ColliderBuilder::ball((ROBOT_DIAMETER / 2.0) as f32)
+            .mass(15.0)
+            .build();
+        w.colliders.insert_with_parent(col, h, &mut w.bodies);
+        robots.push((
+            h,
+            Vector::new(
+                (0.1 * pose.theta.cos()) as f32,
+                (0.1 * pose.theta.sin()) as f32,
+            ),
+        ));
+    }
+    let mut g = c.benchmark_group(group);
+    g.throughput(Throughput::Elements(scene.robots.len() as u64 * steps));
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            for _ in 0..steps {
+                for (h, v) in &robots {
+                    w.bodies[*h].set_linvel(*v, true);
+                }
+                w.step();
+            }
+        })
+    });
+    g.finish();
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .configure_from_args()
+        .measurement_time(Duration::from_secs(4))
+        .warm_up_time(Duration::from_secs(1));
+    let couch = couch_scene();
+    bench_ours(
+        &mut c,
+        "sim_step/couch",
+        BenchmarkId::new("ours", "control_tick"),
+        &couch,
+        STEPS_PER_TICK,
+    );
+    bench_bare(
+        &mut c,
+        "sim_step/couch",
+        BenchmarkId::new("bare_rapier", "control_tick"),
+        &couch,
+        STEPS_PER_TICK,
+    );
+    let mut c = c.sample_size(20);
+    for n in [8, 32, 128, 512] {
+        let scene = scaling_scene(n);
+        bench_ours(
+            &mut c,
+            "sim_step/scaling",
+            BenchmarkId::new("ours", n),
+            &scene,
+            STEPS_PER_TICK,
+        );
+        bench_bare(
+            &mut c,
+            "sim_step/scaling",
+            BenchmarkId::new("bare_rapier", n),
+            &scene,
+            STEPS_PER_TICK,
+        );
+    }
+    c.final_summary();
+}

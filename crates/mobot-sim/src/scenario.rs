@@ -1,0 +1,770 @@
+//! Scenario files (TOML, the schema of API.md): what a world holds at the start and what counts
+//! as success. Values are in the public units (mm, degrees, kg, seconds).
+//!
+//! A mistake is an error that names the file, the line and column, and the key (`robot[2].mass`),
+//! never a silently ignored key or a clamped value.
+
+use std::fmt;
+use std::ops::Range;
+use std::path::Path;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+/// The robot models a scenario may name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Model {
+    /// Synchro-drive disc with a bumper ring and a sonar ring.
+    Tommy,
+    /// TOMMY's sibling.
+    Lily,
+    /// Treaded skid-steer with a flat blade of switches.
+    Camel,
+    /// The small stiff probe of the mechanics tests.
+    Pusher,
+}
+
+/// The built-in programs a robot may run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Program {
+    /// `align` (Figure 8).
+    Align,
+    /// `push-track` (section 5.2).
+    PushTrack,
+    /// Protocol 2Mθ (Figures 2, 12).
+    TwoMTheta,
+    /// ASYNC-ONLINE (section 5.2).
+    AsyncOnline,
+    /// The Pusher of section 5.3.
+    Pusher,
+    /// The Steerer of section 5.3 (needs `params.path`).
+    Steerer,
+    /// Does nothing.
+    Idle,
+}
+
+/// A pose in the public units: x mm, y mm, heading degrees.
+pub type PoseMm = [f64; 3];
+
+/// One robot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotEntry {
+    /// Unique name.
+    pub name: String,
+    /// The line of its `name` key, for errors found later (e.g. overlapping bodies).
+    pub line: usize,
+    /// Model.
+    pub model: Model,
+    /// Start pose.
+    pub pose: PoseMm,
+    /// Program.
+    pub program: Program,
+    /// The Steerer's path, mm.
+    pub path: Option<Vec<[f64; 2]>>,
+}
+
+/// An object's shape.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShapeEntry {
+    /// A box `size = [width, depth]` mm.
+    Box {
+        /// Width and depth, mm.
+        size: [f64; 2],
+    },
+    /// The couch preset.
+    Couch,
+    /// The file-cabinet preset.
+    FileCabinet,
+    /// A polygon, points in the object's frame, mm.
+    Polygon {
+        /// Its vertices, in order.
+        points: Vec<[f64; 2]>,
+    },
+}
+
+/// One object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectEntry {
+    /// Unique name.
+    pub name: String,
+    /// The line of its `name` key, for errors found later (e.g. overlapping bodies).
+    pub line: usize,
+    /// Shape.
+    pub shape: ShapeEntry,
+    /// Start pose.
+    pub pose: PoseMm,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Object-floor friction coefficient (the world's `floor_friction` when not given).
+    pub friction: f64,
+    /// Object-robot friction coefficient.
+    pub surface_friction: f64,
+    /// Centre of friction offset from the shape's centroid, mm.
+    pub cof: [f64; 2],
+}
+
+/// A fixed wall.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WallEntry {
+    /// Unique name.
+    pub name: String,
+    /// The line of its `name` key, for errors found later (e.g. overlapping bodies).
+    pub line: usize,
+    /// One end, mm.
+    pub start: [f64; 2],
+    /// The other end, mm.
+    pub end: [f64; 2],
+    /// Thickness, mm.
+    pub thickness: f64,
+}
+
+/// What success means; every condition given must hold.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Goal {
+    /// The object the conditions are about.
+    pub object: Option<String>,
+    /// It turned at least this many degrees (either way).
+    pub turned: Option<f64>,
+    /// It reached `[x, y]` within `tolerance` mm.
+    pub reach: Option<[f64; 3]>,
+    /// It followed `path` within `tolerance_mm`.
+    pub follow: Option<Follow>,
+    /// Simulated seconds allowed.
+    pub timeout: f64,
+}
+
+/// A path to follow.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Follow {
+    /// The path, mm.
+    pub path: Vec<[f64; 2]>,
+    /// Largest allowed cross-track error, mm.
+    pub tolerance_mm: f64,
+}
+
+/// The `[world]` table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldEntry {
+    /// Physics rate, Hz.
+    pub physics_hz: f64,
+    /// Control rate, Hz; divides the physics rate.
+    pub control_hz: f64,
+    /// Default floor friction.
+    pub floor_friction: f64,
+}
+
+impl Default for WorldEntry {
+    fn default() -> Self {
+        WorldEntry {
+            physics_hz: 1000.0,
+            control_hz: 100.0,
+            floor_friction: 0.5,
+        }
+    }
+}
+
+/// A whole scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The file it was read from (or the name given to [`parse`]).
+    pub file: String,
+    /// Name.
+    pub name: String,
+    /// What it shows.
+    pub description: String,
+    /// Seed of every random stream.
+    pub seed: u64,
+    /// World settings.
+    pub world: WorldEntry,
+    /// Robots, in file order.
+    pub robots: Vec<RobotEntry>,
+    /// Objects, in file order.
+    pub objects: Vec<ObjectEntry>,
+    /// Walls, in file order.
+    pub walls: Vec<WallEntry>,
+    /// The goal, if any.
+    pub goal: Option<Goal>,
+}
+
+/// A mistake in a scenario file: where it is and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ScenarioError {
+    /// The file (or the name the text was given under).
+    pub file: String,
+    /// 1-based line; 0 when the file could not be read at all.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// The key, as a path (`object[1].mass`); empty when there is none.
+    pub key: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.line, self.key.is_empty()) {
+            (0, _) => write!(f, "{}: {}", self.file, self.message),
+            (_, true) => write!(
+                f,
+                "{}:{}:{}: {}",
+                self.file, self.line, self.column, self.message
+            ),
+            (_, false) => {
+                write!(
+                    f,
+                    "{}:{}:{}: `{}`: {}",
+                    self.file, self.line, self.column, self.key, self.message
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for ScenarioError {}
+
+/// Reads and checks the scenario file at `path`.
+pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
+        file: file.clone(),
+        line: 0,
+        column: 0,
+        key: String::new(),
+        message: format!("cannot read the scenario file: {e}"),
+    })?;
+    parse(&file, &text)
+}
+
+/// Parses and checks scenario `text`; `file` names it in errors.
+pub fn parse(file: &str, text: &str) -> Result<Scenario, ScenarioError> {
+    let raw: raw::Scenario = toml::from_str(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        Source { file, text }.error(span, e.message().trim_end())
+    })?;
+    Check {
+        src: Source { file, text },
+    }
+    .scenario(raw)
+}
+
+/// The file being read, to turn byte spans into lines, columns and keys.
+#[derive(Clone, Copy)]
+struct Source<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Source<'_> {
+    fn error(&self, span: Range<usize>, message: impl Into<String>) -> ScenarioError {
+        let at = span.start.min(self.text.len());
+        let before = &self.text[..at];
+        let line = before.matches('\n').count() + 1;
+        let column = before.rfind('\n').map_or(at, |nl| at - nl - 1) + 1;
+        ScenarioError {
+            file: self.file.to_string(),
+            line,
+            column,
+            key: key_path_at(self.text, at),
+            message: message.into(),
+        }
+    }
+}
+
+/// The dotted key at byte `at`: the table header in force there (with the index of an array of
+/// tables, `robot[1]`) and the key on that line, if the line is `key = value`.
+fn key_path_at(text: &str, at: usize) -> String {
+    let mut header = String::new();
+    let mut counts: Vec<(String, usize)> = Vec::new();
+    let mut key = String::new();
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let end = offset + line.len();
+        let t = line.trim();
+        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+            let name = name.trim().to_string();
+            let n = match counts.iter_mut().find(|(k, _)| *k == name) {
+                Some((_, n)) => {
+                    *n += 1;
+                    *n
+                }
+                None => {
+                    counts.push((name.clone(), 0));
+                    0
+                }
+            };
+            header = format!("{name}[{n}]");
+        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split(']').next()) {
+            // A sub-table of the last array element (`[robot.params]`) keeps the element's index.
+            let name = name.trim();
+            header = match name.split_once('.') {
+                Some((parent, child)) => match counts.iter().find(|(k, _)| k == parent) {
+                    Some((_, n)) => format!("{parent}[{n}].{child}"),
+                    None => name.to_string(),
+                },
+                None => name.to_string(),
+            };
+        }
+        if at < end || end == text.len() {
+            if !t.starts_with('[') {
+                if let Some((k, _)) = t.split_once('=') {
+                    key = k.trim().trim_matches('"').to_string();
+                }
+            }
+            break;
+        }
+        offset = end;
+    }
+    match (header.is_empty(), key.is_empty()) {
+        (true, _) => key,
+        (false, true) => header,
+        (false, false) => format!("{header}.{key}"),
+    }
+}
+
+/// The file as serde reads it: every key known, spans kept for the values that get checked.
+mod raw {
+    use super::{Model, Program, Spanned};
+    use serde::Deserialize;
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Scenario {
+        pub name: Spanned<String>,
+        #[serde(default)]
+        pub description: String,
+        #[serde(default)]
+        pub seed: Option<Spanned<i64>>,
+        #[serde(default)]
+        pub world: Option<World>,
+        #[serde(default)]
+        pub robot: Vec<Robot>,
+        #[serde(default)]
+        pub object: Vec<Object>,
+        #[serde(default)]
+        pub wall: Vec<Wall>,
+        #[serde(default)]
+        pub goal: Option<Spanned<Goal>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct World {
+        pub physics_hz: Option<Spanned<f64>>,
+        pub control_hz: Option<Spanned<f64>>,
+        pub floor_friction: Option<Spanned<f64>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Robot {
+        pub name: Spanned<String>,
+        pub model: Model,
+        pub pose: Spanned<[f64; 3]>,
+        #[serde(default = "idle")]
+        pub program: Spanned<Program>,
+        #[serde(default)]
+        pub params: Option<Spanned<Params>>,
+    }
+
+    fn idle() -> Spanned<Program> {
+        Spanned::new(0..0, Program::Idle)
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Params {
+        pub path: Option<Spanned<Vec<[f64; 2]>>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Object {
+        pub name: Spanned<String>,
+        pub shape: Spanned<String>,
+        pub size: Option<Spanned<[f64; 2]>>,
+        pub points: Option<Spanned<Vec<[f64; 2]>>>,
+        pub pose: Spanned<[f64; 3]>,
+        pub mass: Spanned<f64>,
+        pub friction: Option<Spanned<f64>>,
+        pub surface_friction: Option<Spanned<f64>>,
+        pub cof: Option<Spanned<[f64; 2]>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Wall {
+        pub name: Spanned<String>,
+        pub start: Spanned<[f64; 2]>,
+        pub end: Spanned<[f64; 2]>,
+        pub thickness: Option<Spanned<f64>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Goal {
+        pub object: Option<Spanned<String>>,
+        pub turned: Option<Spanned<f64>>,
+        pub reach: Option<Spanned<[f64; 3]>>,
+        pub follow: Option<Spanned<Follow>>,
+        pub timeout: Option<Spanned<f64>>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Follow {
+        pub path: Spanned<Vec<[f64; 2]>>,
+        pub tolerance_mm: Spanned<f64>,
+    }
+}
+
+/// The checks beyond types: finite and positive numbers, unique names, shapes with the keys they
+/// need, goals that name an object of the file.
+struct Check<'a> {
+    src: Source<'a>,
+}
+
+/// Default object-robot friction when a file gives none.
+const DEFAULT_SURFACE_FRICTION: f64 = 0.3;
+/// Default wall thickness, mm.
+const DEFAULT_WALL_THICKNESS: f64 = 100.0;
+/// Default goal timeout, simulated seconds.
+const DEFAULT_TIMEOUT: f64 = 600.0;
+
+impl Check<'_> {
+    fn line<T>(&self, v: &Spanned<T>) -> usize {
+        self.src.error(v.span(), "").line
+    }
+
+    fn fail<T>(&self, span: Range<usize>, message: impl Into<String>) -> Result<T, ScenarioError> {
+        Err(self.src.error(span, message))
+    }
+
+    fn finite(&self, v: &Spanned<f64>) -> Result<f64, ScenarioError> {
+        let x = *v.get_ref();
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            self.fail(v.span(), format!("must be a finite number, got {x}"))
+        }
+    }
+
+    fn positive(&self, v: &Spanned<f64>) -> Result<f64, ScenarioError> {
+        let x = self.finite(v)?;
+        if x > 0.0 {
+            Ok(x)
+        } else {
+            self.fail(v.span(), format!("must be positive, got {x}"))
+        }
+    }
+
+    fn non_negative(&self, v: &Spanned<f64>) -> Result<f64, ScenarioError> {
+        let x = self.finite(v)?;
+        if x >= 0.0 {
+            Ok(x)
+        } else {
+            self.fail(v.span(), format!("must be zero or more, got {x}"))
+        }
+    }
+
+    fn finite_all<const N: usize>(&self, v: &Spanned<[f64; N]>) -> Result<[f64; N], ScenarioError> {
+        let a = *v.get_ref();
+        match a.iter().find(|x| !x.is_finite()) {
+            Some(x) => self.fail(
+                v.span(),
+                format!("every coordinate must be a finite number, got {x}"),
+            ),
+            None => Ok(a),
+        }
+    }
+
+    fn path(
+        &self,
+        v: &Spanned<Vec<[f64; 2]>>,
+        least: usize,
+    ) -> Result<Vec<[f64; 2]>, ScenarioError> {
+        let p = v.get_ref();
+        if p.len() < least {
+            return self.fail(
+                v.span(),
+                format!("needs at least {least} points, got {}", p.len()),
+            );
+        }
+        if p.iter().flatten().any(|x| !x.is_finite()) {
+            return self.fail(v.span(), "every coordinate must be a finite number");
+        }
+        Ok(p.clone())
+    }
+
+    fn name(&self, v: &Spanned<String>, seen: &mut Vec<String>) -> Result<String, ScenarioError> {
+        let n = v.get_ref().trim();
+        if n.is_empty() {
+            return self.fail(v.span(), "must not be empty");
+        }
+        if seen.iter().any(|s| s == n) {
+            return self.fail(v.span(), format!("the name `{n}` is used twice"));
+        }
+        seen.push(n.to_string());
+        Ok(n.to_string())
+    }
+
+    fn scenario(&self, raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
+        let name = raw.name.get_ref().trim().to_string();
+        if name.is_empty() {
+            return self.fail(raw.name.span(), "must not be empty");
+        }
+        let seed = match &raw.seed {
+            None => 0,
+            Some(s) if *s.get_ref() >= 0 => *s.get_ref() as u64,
+            Some(s) => {
+                return self.fail(
+                    s.span(),
+                    format!("must be zero or more, got {}", s.get_ref()),
+                );
+            }
+        };
+        let world = self.world(raw.world)?;
+        let mut names = Vec::new();
+        let robots = raw
+            .robot
+            .iter()
+            .map(|r| self.robot(r, &mut names))
+            .collect::<Result<Vec<_>, _>>()?;
+        let objects = raw
+            .object
+            .iter()
+            .map(|o| self.object(o, world.floor_friction, &mut names))
+            .collect::<Result<Vec<_>, _>>()?;
+        let walls = raw
+            .wall
+            .iter()
+            .map(|w| self.wall(w, &mut names))
+            .collect::<Result<Vec<_>, _>>()?;
+        let goal = match &raw.goal {
+            Some(g) => Some(self.goal(g, &objects)?),
+            None => None,
+        };
+        Ok(Scenario {
+            file: self.src.file.to_string(),
+            name,
+            description: raw.description,
+            seed,
+            world,
+            robots,
+            objects,
+            walls,
+            goal,
+        })
+    }
+
+    fn world(&self, raw: Option<raw::World>) -> Result<WorldEntry, ScenarioError> {
+        let mut w = WorldEntry::default();
+        let Some(raw) = raw else { return Ok(w) };
+        if let Some(v) = &raw.physics_hz {
+            w.physics_hz = self.positive(v)?;
+        }
+        if let Some(v) = &raw.control_hz {
+            w.control_hz = self.positive(v)?;
+        }
+        if let Some(v) = &raw.floor_friction {
+            w.floor_friction = self.non_negative(v)?;
+        }
+        let ratio = w.physics_hz / w.control_hz;
+        if ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9 {
+            let span = raw
+                .control_hz
+                .as_ref()
+                .or(raw.physics_hz.as_ref())
+                .map_or(0..0, Spanned::span);
+            return self.fail(
+                span,
+                format!(
+                    "the control rate ({} Hz) must divide the physics rate ({} Hz)",
+                    w.control_hz, w.physics_hz
+                ),
+            );
+        }
+        Ok(w)
+    }
+
+    fn robot(&self, r: &raw::Robot, names: &mut Vec<String>) -> Result<RobotEntry, ScenarioError> {
+        let name = self.name(&r.name, names)?;
+        let pose = self.finite_all(&r.pose)?;
+        let program = *r.program.get_ref();
+        let path = match (&r.params, program) {
+            (Some(p), Program::Steerer) => match &p.get_ref().path {
+                Some(path) => Some(self.path(path, 2)?),
+                None => return self.fail(p.span(), "the steerer needs `path = [[x, y], ...]`"),
+            },
+            (None, Program::Steerer) => {
+                return self.fail(
+                    r.program.span(),
+                    "the steerer needs `[robot.params]` with `path = [[x, y], ...]`",
+                );
+            }
+            (Some(p), _) if p.get_ref().path.is_some() => {
+                return self.fail(p.span(), "`path` is a parameter of the steerer only");
+            }
+            _ => None,
+        };
+        Ok(RobotEntry {
+            name,
+            line: self.line(&r.name),
+            model: r.model,
+            pose,
+            program,
+            path,
+        })
+    }
+
+    fn object(
+        &self,
+        o: &raw::Object,
+        floor_friction: f64,
+        names: &mut Vec<String>,
+    ) -> Result<ObjectEntry, ScenarioError> {
+        let name = self.name(&o.name, names)?;
+        let shape = match o.shape.get_ref().as_str() {
+            "box" => match &o.size {
+                Some(size) => {
+                    let s = self.finite_all(size)?;
+                    if s[0] <= 0.0 || s[1] <= 0.0 {
+                        return self.fail(
+                            size.span(),
+                            format!("width and depth must be positive, got {s:?}"),
+                        );
+                    }
+                    ShapeEntry::Box { size: s }
+                }
+                None => return self.fail(o.shape.span(), "a box needs `size = [width, depth]`"),
+            },
+            "couch" => ShapeEntry::Couch,
+            "file-cabinet" => ShapeEntry::FileCabinet,
+            "polygon" => match &o.points {
+                Some(points) => {
+                    let p = self.path(points, 3)?;
+                    if polygon_area(&p).abs() < 1.0 {
+                        return self
+                            .fail(points.span(), "the polygon has no area (points on a line?)");
+                    }
+                    ShapeEntry::Polygon { points: p }
+                }
+                None => {
+                    return self.fail(o.shape.span(), "a polygon needs `points = [[x, y], ...]`");
+                }
+            },
+            other => {
+                return self.fail(
+                    o.shape.span(),
+                    format!(
+                        "unknown shape `{other}`, expected one of box, couch, file-cabinet, polygon"
+                    ),
+                );
+            }
+        };
+        if let (Some(size), false) = (&o.size, matches!(shape, ShapeEntry::Box { .. })) {
+            return self.fail(size.span(), "`size` is for boxes only");
+        }
+        if let (Some(points), false) = (&o.points, matches!(shape, ShapeEntry::Polygon { .. })) {
+            return self.fail(points.span(), "`points` is for polygons only");
+        }
+        Ok(ObjectEntry {
+            name,
+            line: self.line(&o.name),
+            shape,
+            pose: self.finite_all(&o.pose)?,
+            mass: self.positive(&o.mass)?,
+            friction: match &o.friction {
+                Some(f) => self.non_negative(f)?,
+                None => floor_friction,
+            },
+            surface_friction: match &o.surface_friction {
+                Some(f) => self.non_negative(f)?,
+                None => DEFAULT_SURFACE_FRICTION,
+            },
+            cof: match &o.cof {
+                Some(c) => self.finite_all(c)?,
+                None => [0.0, 0.0],
+            },
+        })
+    }
+
+    fn wall(&self, w: &raw::Wall, names: &mut Vec<String>) -> Result<WallEntry, ScenarioError> {
+        let name = self.name(&w.name, names)?;
+        let (start, end) = (self.finite_all(&w.start)?, self.finite_all(&w.end)?);
+        if start == end {
+            return self.fail(w.end.span(), "a wall's ends must differ");
+        }
+        let thickness = match &w.thickness {
+            Some(t) => self.positive(t)?,
+            None => DEFAULT_WALL_THICKNESS,
+        };
+        Ok(WallEntry {
+            name,
+            line: self.line(&w.name),
+            start,
+            end,
+            thickness,
+        })
+    }
+
+    fn goal(&self, g: &Spanned<raw::Goal>, objects: &[ObjectEntry]) -> Result<Goal, ScenarioError> {
+        let raw = g.get_ref();
+        let object = match &raw.object {
+            Some(o) if objects.iter().any(|x| &x.name == o.get_ref()) => Some(o.get_ref().clone()),
+            Some(o) => return self.fail(o.span(), format!("no object is named `{}`", o.get_ref())),
+            None => None,
+        };
+        let needs_object = raw.turned.is_some() || raw.reach.is_some() || raw.follow.is_some();
+        if needs_object && object.is_none() {
+            return self.fail(
+                g.span(),
+                "the goal needs `object = \"name\"`: which object must turn, reach or follow",
+            );
+        }
+        let reach = match &raw.reach {
+            Some(r) => {
+                let v = self.finite_all(r)?;
+                if v[2] <= 0.0 {
+                    return self.fail(r.span(), "the tolerance (third value) must be positive");
+                }
+                Some(v)
+            }
+            None => None,
+        };
+        let follow = match &raw.follow {
+            Some(f) => {
+                let f = f.get_ref();
+                Some(Follow {
+                    path: self.path(&f.path, 2)?,
+                    tolerance_mm: self.positive(&f.tolerance_mm)?,
+                })
+            }
+            None => None,
+        };
+        Ok(Goal {
+            object,
+            turned: match &raw.turned {
+                Some(t) => Some(self.finite(t)?),
+                None => None,
+            },
+            reach,
+            follow,
+            timeout: match &raw.timeout {
+                Some(t) => self.positive(t)?,
+                None => DEFAULT_TIMEOUT,
+            },
+        })
+    }
+}
+
+/// Signed area (shoelace), mm².
+fn polygon_area(p: &[[f64; 2]]) -> f64 {
+    let n = p.len();
+    (0..n)
+        .map(|i| p[i][0] * p[(i + 1) % n][1] - p[(i + 1) % n][0] * p[i][1])
+        .sum::<f64>()
+        / 2.0
+}

@@ -1,0 +1,379 @@
+//! Scenario files: the schema of API.md loads; every kind of mistake is an error naming the file,
+//! the line and the key, and nothing is silently ignored.
+
+use mobot_sim::scenario::{self, Model, Program, ScenarioError, ShapeEntry};
+
+const GOOD: &str = r#"name = "couch-reorient"
+description = "Two robots reorient a couch with ASYNC-ONLINE, no communication"
+seed = 3
+
+[world]
+physics_hz = 1000
+control_hz = 100
+floor_friction = 0.5
+
+[[robot]]
+name = "lily"
+model = "lily"
+pose = [-600.0, 600.0, -90.0]
+program = "async-online"
+
+[[robot]]
+name = "tommy"
+model = "tommy"
+pose = [600.0, -600.0, 180.0]
+program = "steerer"
+[robot.params]
+path = [[0, 0], [5000, 0]]
+
+[[object]]
+name = "couch"
+shape = "couch"
+pose = [0.0, 0.0, 0.0]
+mass = 30.0
+friction = 0.5
+surface_friction = 0.3
+cof = [0.0, 0.0]
+
+[[object]]
+name = "crate"
+shape = "box"
+size = [600, 400]
+pose = [2000.0, 0.0, 0.0]
+mass = 10.0
+
+[[wall]]
+name = "north"
+start = [-3000.0, 2000.0]
+end = [3000.0, 2000.0]
+thickness = 100.0
+
+[goal]
+turned = 1080
+object = "couch"
+timeout = 900
+"#;
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines().position(|l| l.contains(needle)).expect(needle) + 1
+}
+
+/// Replaces `from` by `to` in the good file and returns the error, checking it names the file.
+fn error(from: &str, to: &str) -> (ScenarioError, String) {
+    assert!(GOOD.contains(from), "{from}");
+    let text = GOOD.replacen(from, to, 1);
+    let e = scenario::parse("my-scenario.toml", &text).expect_err(to);
+    assert_eq!(e.file, "my-scenario.toml");
+    assert!(
+        e.to_string()
+            .starts_with(&format!("my-scenario.toml:{}:", e.line)),
+        "{e}"
+    );
+    (e, text)
+}
+
+#[test]
+fn the_api_example_loads_with_every_value() {
+    let s = scenario::parse("good.toml", GOOD).unwrap();
+    assert_eq!((s.name.as_str(), s.seed), ("couch-reorient", 3));
+    assert_eq!(
+        (
+            s.world.physics_hz,
+            s.world.control_hz,
+            s.world.floor_friction
+        ),
+        (1000.0, 100.0, 0.5)
+    );
+    assert_eq!(s.robots.len(), 2);
+    assert_eq!(
+        (s.robots[0].model, s.robots[0].program),
+        (Model::Lily, Program::AsyncOnline)
+    );
+    assert_eq!(s.robots[1].pose, [600.0, -600.0, 180.0]);
+    assert_eq!(
+        s.robots[1].path.as_deref(),
+        Some(&[[0.0, 0.0], [5000.0, 0.0]][..])
+    );
+    assert_eq!(s.objects[0].shape, ShapeEntry::Couch);
+    assert_eq!(
+        s.objects[1].shape,
+        ShapeEntry::Box {
+            size: [600.0, 400.0]
+        }
+    );
+    assert_eq!(
+        s.objects[1].friction, 0.5,
+        "an object without friction takes the world's floor_friction"
+    );
+    assert_eq!(s.walls[0].thickness, 100.0);
+    let goal = s.goal.unwrap();
+    assert_eq!(
+        (goal.turned, goal.object.as_deref(), goal.timeout),
+        (Some(1080.0), Some("couch"), 900.0)
+    );
+}
+
+#[test]
+fn unknown_keys_are_errors_at_their_line() {
+    let (e, text) = error("mass = 30.0\n", "mass = 30.0\ncolour = \"red\"\n");
+    assert_eq!(
+        (e.line, e.key.as_str()),
+        (line_of(&text, "colour"), "object[0].colour")
+    );
+    assert!(e.message.contains("unknown field `colour`"), "{e}");
+
+    let (e, text) = error("seed = 3\n", "seed = 3\nsed = 4\n");
+    assert_eq!((e.line, e.key.as_str()), (line_of(&text, "sed = 4"), "sed"));
+
+    let (e, _) = error("[robot.params]\n", "[robot.params]\nspeed = 3\n");
+    assert_eq!(e.key, "robot[1].params.speed");
+
+    let (e, _) = error("physics_hz = 1000\n", "physics_hz = 1000\ngravity = 9.81\n");
+    assert_eq!(e.key, "world.gravity");
+}
+
+#[test]
+fn bad_values_name_the_key() {
+    for (from, to, key, says) in [
+        (
+            "mass = 30.0",
+            "mass = -3",
+            "object[0].mass",
+            "must be positive",
+        ),
+        ("mass = 30.0", "mass = nan", "object[0].mass", "finite"),
+        (
+            "mass = 30.0",
+            "mass = \"heavy\"",
+            "object[0].mass",
+            "invalid type",
+        ),
+        (
+            "friction = 0.5\nsurface",
+            "friction = -0.1\nsurface",
+            "object[0].friction",
+            "zero or more",
+        ),
+        (
+            "pose = [0.0, 0.0, 0.0]",
+            "pose = [0.0, 0.0]",
+            "object[0].pose",
+            "length 3",
+        ),
+        (
+            "pose = [0.0, 0.0, 0.0]",
+            "pose = [0.0, inf, 0.0]",
+            "object[0].pose",
+            "finite",
+        ),
+        (
+            "size = [600, 400]",
+            "size = [600, 0]",
+            "object[1].size",
+            "positive",
+        ),
+        (
+            "model = \"tommy\"",
+            "model = \"robbie\"",
+            "robot[1].model",
+            "unknown variant `robbie`",
+        ),
+        (
+            "program = \"async-online\"",
+            "program = \"dance\"",
+            "robot[0].program",
+            "unknown variant `dance`",
+        ),
+        (
+            "shape = \"couch\"",
+            "shape = \"sofa\"",
+            "object[0].shape",
+            "unknown shape `sofa`",
+        ),
+        (
+            "control_hz = 100",
+            "control_hz = 300",
+            "world.control_hz",
+            "must divide",
+        ),
+        (
+            "physics_hz = 1000",
+            "physics_hz = 0",
+            "world.physics_hz",
+            "positive",
+        ),
+        (
+            "path = [[0, 0], [5000, 0]]",
+            "path = [[0, 0]]",
+            "robot[1].params.path",
+            "at least 2",
+        ),
+        (
+            "object = \"couch\"",
+            "object = \"chair\"",
+            "goal.object",
+            "no object is named `chair`",
+        ),
+        ("timeout = 900", "timeout = -1", "goal.timeout", "positive"),
+        (
+            "name = \"tommy\"",
+            "name = \"lily\"",
+            "robot[1].name",
+            "used twice",
+        ),
+        (
+            "name = \"north\"",
+            "name = \"crate\"",
+            "wall[0].name",
+            "used twice",
+        ),
+        (
+            "end = [3000.0, 2000.0]",
+            "end = [-3000.0, 2000.0]",
+            "wall[0].end",
+            "ends must differ",
+        ),
+        ("seed = 3", "seed = -3", "seed", "zero or more"),
+    ] {
+        let (e, text) = error(from, to);
+        assert_eq!(e.key, key, "{to}: {e}");
+        assert!(e.message.contains(says), "{to}: {e}");
+        let changed_line = GOOD[..GOOD.find(from).unwrap()].matches('\n').count() + 1;
+        assert_eq!(e.line, changed_line, "{to}: {e}");
+        let _ = text;
+    }
+}
+
+#[test]
+fn missing_keys_that_a_shape_or_program_needs() {
+    let (e, _) = error("size = [600, 400]\n", "");
+    assert!(e.message.contains("a box needs `size"), "{e}");
+    assert_eq!(e.key, "object[1].shape");
+    let (e, _) = error("[robot.params]\npath = [[0, 0], [5000, 0]]\n", "");
+    assert!(e.message.contains("the steerer needs"), "{e}");
+    let (e, _) = error("shape = \"couch\"\n", "shape = \"couch\"\nsize = [1, 1]\n");
+    assert!(e.message.contains("for boxes only"), "{e}");
+    let (e, _) = error(
+        "shape = \"couch\"\n",
+        "shape = \"polygon\"\npoints = [[0, 0], [1000, 0], [2000, 0]]\n",
+    );
+    assert!(e.message.contains("no area"), "{e}");
+}
+
+#[test]
+fn malformed_toml_is_an_error_with_its_line() {
+    let (e, text) = error("[goal]", "[goal\n");
+    assert_eq!(e.line, line_of(&text, "[goal"));
+    assert!(
+        e.message.contains("expected `]`") || e.message.contains("unclosed"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_missing_file_is_an_error_naming_it() {
+    let e = scenario::load(std::path::Path::new("/no/such/scenario.toml")).unwrap_err();
+    assert_eq!(e.file, "/no/such/scenario.toml");
+    assert!(e.to_string().contains("cannot read"), "{e}");
+}
+
+mod loading {
+    use super::*;
+    use core::pin::pin;
+    use mobot_sim::load;
+
+    fn without_steerer() -> String {
+        GOOD.replace(
+            "program = \"steerer\"\n[robot.params]\npath = [[0, 0], [5000, 0]]\n",
+            "program = \"idle\"\n",
+        )
+    }
+
+    #[test]
+    fn a_scenario_loads_into_a_world_in_si_units() {
+        let s = scenario::parse("good.toml", GOOD).unwrap();
+        let loaded = load::load(&s, None).unwrap();
+        let w = &loaded.world;
+        assert_eq!(loaded.control_hz, 100.0);
+        assert_eq!(loaded.robots.len(), 2);
+        let lily = &loaded.robots[0];
+        assert_eq!(
+            (lily.name.as_str(), lily.model, lily.program),
+            ("lily", Model::Lily, Program::AsyncOnline)
+        );
+        let p = w.pose(lily.body).unwrap();
+        let quarter = std::f64::consts::FRAC_PI_2;
+        assert!(
+            (p.x + 0.6).abs() < 1e-6
+                && (p.y - 0.6).abs() < 1e-6
+                && (p.theta + quarter).abs() < 1e-6,
+            "{p:?}"
+        );
+        let tommy = w.pose(loaded.robots[1].body).unwrap();
+        assert!(
+            (tommy.theta.abs() - std::f64::consts::PI).abs() < 1e-6,
+            "180° is π: {tommy:?}"
+        );
+        assert_eq!(
+            loaded.robots[1].path.as_deref(),
+            Some(&[[0.0, 0.0], [5.0, 0.0]][..]),
+            "mm become metres"
+        );
+        let crate_ = w.find("crate").unwrap();
+        assert!((w.pose(crate_).unwrap().x - 2.0).abs() < 1e-6);
+        assert!(w.find("north").is_ok());
+        // The file's seed unless one is given.
+        assert_eq!(w.config().seed, 3);
+        assert_eq!(load::load(&s, Some(9)).unwrap().world.config().seed, 9);
+    }
+
+    #[test]
+    fn a_loaded_robot_runs_a_motion_through_its_bus() {
+        let s = scenario::parse("good.toml", &without_steerer()).unwrap();
+        let mut loaded = load::load(&s, None).unwrap();
+        // tommy faces -x (180°) with free floor ahead.
+        let robot = mobot_core::Robot::new(loaded.robots[1].bus.clone());
+        let start = loaded.world.pose(loaded.robots[1].body).unwrap();
+        let mut m = pin!(robot.translate().by(200.0));
+        let mut cx = core::task::Context::from_waker(core::task::Waker::noop());
+        let mut done = None;
+        for _ in 0..1000 {
+            if let core::task::Poll::Ready(out) = core::future::Future::poll(m.as_mut(), &mut cx) {
+                done = Some(out);
+                break;
+            }
+            loaded.world.step_n(10).unwrap();
+        }
+        assert_eq!(done, Some(Ok(mobot_core::Outcome::Completed)));
+        let end = loaded.world.pose(loaded.robots[1].body).unwrap();
+        assert!(
+            ((end.x - start.x) + 0.2).abs() < 0.002,
+            "moved {} m",
+            end.x - start.x
+        );
+    }
+
+    #[test]
+    fn overlapping_bodies_are_an_error_naming_both() {
+        // Put lily inside the couch.
+        let text = without_steerer().replace(
+            "pose = [-600.0, 600.0, -90.0]",
+            "pose = [100.0, 100.0, 0.0]",
+        );
+        let s = scenario::parse("overlap.toml", &text).unwrap();
+        let e = load::load(&s, None).unwrap_err();
+        assert_eq!(e.file, "overlap.toml");
+        assert!(e.message.contains("`lily` overlaps `couch`"), "{e}");
+        assert_eq!(e.key, "robot[0]");
+        assert_eq!(e.line, line_of(&text, "name = \"lily\""));
+        // Touching is allowed: a robot right against the couch's long side.
+        let [_, depth] = mobot_sim::COUCH_SIZE;
+        let y = depth * 500.0 + mobot_sim::ROBOT_DIAMETER * 500.0;
+        let touching = without_steerer().replace(
+            "pose = [-600.0, 600.0, -90.0]",
+            &format!("pose = [0.0, {y}, -90.0]"),
+        );
+        load::load(&scenario::parse("touch.toml", &touching).unwrap(), None)
+            .expect("touching is not overlapping");
+    }
+}
