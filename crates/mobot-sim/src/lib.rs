@@ -17,6 +17,7 @@ pub mod friction;
 pub mod load;
 pub mod rng;
 pub mod robot;
+pub mod runner;
 pub mod scenario;
 pub mod shapes;
 pub mod world;

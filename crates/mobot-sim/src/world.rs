@@ -821,6 +821,31 @@ impl World {
     pub fn friction_regime(&self, id: BodyId) -> Result<FrictionRegime, SimError> {
         Ok(self.floor_friction(id)?.last_regime())
     }
+    /// How many other bodies touch body `id` now (ground truth, from the last step's contacts):
+    /// the count whose changes are section 6.3's contact changes.
+    pub fn contact_count(&self, id: BodyId) -> Result<u8, SimError> {
+        let b = self.body(id)?;
+        let mut others: Vec<RigidBodyHandle> = Vec::new();
+        for &c in self.physics.bodies[b.handle].colliders() {
+            for pair in self.physics.narrow_phase.contact_pairs_with(c) {
+                if !pair.has_any_active_contact() {
+                    continue;
+                }
+                let other = if pair.collider1 == c {
+                    pair.collider2
+                } else {
+                    pair.collider1
+                };
+                if let Some(h) = self.physics.colliders.get(other).and_then(|o| o.parent()) {
+                    if h != b.handle && !others.contains(&h) {
+                        others.push(h);
+                    }
+                }
+            }
+        }
+        Ok(others.len().min(u8::MAX as usize) as u8)
+    }
+
     /// Pairs of bodies whose shapes interpenetrate by more than `tolerance` metres, with the
     /// depth, in body order (walls may meet walls). Used to refuse a start in which bodies overlap.
     pub fn overlaps(&self, tolerance: f64) -> Vec<(BodyId, BodyId, f64)> {
