@@ -200,6 +200,11 @@ pub struct SonarSpec {
     pub period: f64,
     /// σ of the range noise, relative to the range (0.01 = 1 %).
     pub noise: f64,
+    /// Full width of each beam, radians: a ping returns the nearest echo of `beam_rays` rays
+    /// spread evenly across it (a cone seen in the plane).
+    pub beam_width: f64,
+    /// Rays per ping (1 = a single ray along the bearing).
+    pub beam_rays: usize,
 }
 
 impl SonarSpec {
@@ -222,6 +227,9 @@ impl SonarSpec {
             max_range: 6.0,
             period: 0.5,
             noise: 0.01,
+            // The Polaroid 6500's main lobe is about 25° wide.
+            beam_width: 25f64.to_radians(),
+            beam_rays: 5,
         }
     }
 }
@@ -304,6 +312,11 @@ pub struct RobotSpec {
     pub newton_metres_per_unit: f64,
     /// How long the servo must stay saturated before the stall detector fires, seconds.
     pub stall_debounce: f64,
+    /// The bumper switches are sampled once per this many seconds, on the physics step that ends
+    /// each period (0.01 s: the last step before each control tick at 100 Hz, which is when the
+    /// core reads them). Ray-casting every switch at the physics rate cost more than rapier's
+    /// own step.
+    pub bumper_period: f64,
     /// The bumper switches, in id order (at most 32).
     pub switches: Vec<BumperSwitch>,
     /// The sonar ring.
@@ -367,6 +380,7 @@ impl RobotSpec {
             newtons_per_unit: 1.0,
             newton_metres_per_unit: radius,
             stall_debounce: 0.1,
+            bumper_period: 0.01,
             switches: ring_of_switches(RING_SWITCHES, radius, travel),
             sonar: SonarSpec::ring(8, radius),
             encoder_noise: EncoderNoise::SYNCHRO,
@@ -424,6 +438,7 @@ impl RobotSpec {
             newtons_per_unit: 1.25,
             newton_metres_per_unit: 2.0 * scrub / 180.0,
             stall_debounce: 0.1,
+            bumper_period: 0.01,
             switches: blade_of_switches(5, length / 2.0, width, travel),
             sonar: SonarSpec {
                 units: Vec::new(),
@@ -455,6 +470,7 @@ impl RobotSpec {
             newtons_per_unit: 1000.0,
             newton_metres_per_unit: 1000.0 * radius,
             stall_debounce: 0.1,
+            bumper_period: 0.01,
             switches: ring_of_switches(RING_SWITCHES, radius, 0.002),
             sonar: SonarSpec::ring(0, radius),
             encoder_noise: EncoderNoise::NONE,
@@ -489,7 +505,8 @@ impl RobotSpec {
             && nonneg(self.surface_friction)
             && pos(self.newtons_per_unit)
             && pos(self.newton_metres_per_unit)
-            && nonneg(self.stall_debounce))
+            && nonneg(self.stall_debounce)
+            && pos(self.bumper_period))
         {
             return Err("grip, friction, unit mappings and debounce must be finite".into());
         }
@@ -508,7 +525,13 @@ impl RobotSpec {
             }
         }
         let so = &self.sonar;
-        if !(nonneg(so.min_range) && pos(so.max_range) && pos(so.period) && nonneg(so.noise)) {
+        if !(nonneg(so.min_range)
+            && pos(so.max_range)
+            && pos(so.period)
+            && nonneg(so.noise)
+            && nonneg(so.beam_width)
+            && so.beam_rays >= 1)
+        {
             return Err("sonar ranges, period and noise must be finite".into());
         }
         let n = &self.encoder_noise;
@@ -777,6 +800,11 @@ impl RobotModule {
             }
         }
         self.now = now;
+    }
+
+    /// The bumper switches as last sampled.
+    pub(crate) fn bumpers(&self) -> BumperMask {
+        self.bumpers
     }
 
     fn reset_module(&mut self) {

@@ -591,7 +591,7 @@ impl World {
         self.bodies[id.0].robot = Some(module.clone());
         // First sample, so the bus reads sensible values before the first step (the broad phase
         // only knows colliders after a step, so the bumpers and sonar read nothing yet).
-        self.sense_robots_from(id.0, id.0 + 1);
+        self.sense_robots_from(id.0, id.0 + 1, true);
         Ok((id, SimBus::new(module, id)))
     }
 
@@ -612,8 +612,9 @@ impl World {
         Instant(libm::round(self.time * 1e6) as u64)
     }
 
-    /// Samples the sensors of robots in `bodies[from..to]` after a step.
-    fn sense_robots_from(&self, from: usize, to: usize) {
+    /// Samples the sensors of robots in `bodies[from..to]` after a step; `all` samples the
+    /// bumpers whatever their period.
+    fn sense_robots_from(&self, from: usize, to: usize, all: bool) {
         let now = self.instant();
         let dt = self.dt;
         let steps = self.steps;
@@ -630,17 +631,23 @@ impl World {
             let filter = QueryFilter::default()
                 .exclude_rigid_body(b.handle)
                 .exclude_sensors();
-            let mut mask = BumperMask::NONE;
-            for (k, sw) in m.spec.switches.iter().enumerate() {
-                let ray = Ray::new(v32(to_world(sw.base)), v32(rot(sw.direction)));
-                if self
-                    .physics
-                    .cast_ray(&ray, sw.travel as f32, true, filter)
-                    .is_some()
-                {
-                    mask = BumperMask(mask.0 | (1 << k));
+            let bumper_steps = libm::round(m.spec.bumper_period / dt).max(1.0) as u64;
+            let mask = if all || steps % bumper_steps == 0 {
+                let mut mask = BumperMask::NONE;
+                for (k, sw) in m.spec.switches.iter().enumerate() {
+                    let ray = Ray::new(v32(to_world(sw.base)), v32(rot(sw.direction)));
+                    if self
+                        .physics
+                        .cast_ray(&ray, sw.travel as f32, true, filter)
+                        .is_some()
+                    {
+                        mask = BumperMask(mask.0 | (1 << k));
+                    }
                 }
-            }
+                mask
+            } else {
+                m.bumpers()
+            };
             // Sonar: unit k pings when the step count passes its slot in the ring's period.
             let sonar = &m.spec.sonar;
             let n = sonar.units.len();
@@ -651,12 +658,25 @@ impl World {
                 if steps % period_steps != offset {
                     continue;
                 }
-                let (sb, cb) = (libm::sin(u.bearing), libm::cos(u.bearing));
-                let ray = Ray::new(v32(to_world(u.origin)), v32(rot([cb, sb])));
-                let hit = self
-                    .physics
-                    .cast_ray(&ray, sonar.max_range as f32, true, filter)
-                    .map(|(_, toi)| toi as f64)
+                // The nearest echo across the beam.
+                let rays = sonar.beam_rays.max(1);
+                let hit = (0..rays)
+                    .filter_map(|j| {
+                        let f = if rays == 1 {
+                            0.0
+                        } else {
+                            j as f64 / (rays - 1) as f64 - 0.5
+                        };
+                        let bearing = u.bearing + f * sonar.beam_width;
+                        let (sb, cb) = (libm::sin(bearing), libm::cos(bearing));
+                        let ray = Ray::new(v32(to_world(u.origin)), v32(rot([cb, sb])));
+                        self.physics
+                            .cast_ray(&ray, sonar.max_range as f32, true, filter)
+                            .map(|(_, toi)| toi as f64)
+                    })
+                    .fold(None, |best: Option<f64>, r| {
+                        Some(best.map_or(r, |b| b.min(r)))
+                    })
                     .filter(|&r| r >= sonar.min_range);
                 pings.push((k, hit));
             }
@@ -1034,7 +1054,7 @@ impl World {
             b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
             b.last_rot = now;
         }
-        self.sense_robots_from(0, self.bodies.len());
+        self.sense_robots_from(0, self.bodies.len(), false);
         Ok(())
     }
 

@@ -409,7 +409,8 @@ fn bumpers_against_wall(theta: f64) -> u32 {
             },
         )
         .unwrap();
-    w.step().unwrap();
+    // Bumpers are sampled on the step that ends each 10 ms (RobotSpec::bumper_period).
+    w.step_n(10).unwrap();
     bus.read_bumpers().unwrap().0
 }
 
@@ -734,7 +735,8 @@ fn camel_against_wall(theta: f64) -> u32 {
             },
         )
         .unwrap();
-    w.step().unwrap();
+    // Bumpers are sampled on the step that ends each 10 ms (RobotSpec::bumper_period).
+    w.step_n(10).unwrap();
     bus.read_bumpers().unwrap().0
 }
 
