@@ -14,13 +14,15 @@ pub const FILE_CABINET_SIZE: [f64; 2] = [0.460, 0.710];
 
 /// Default number of support points per body.
 ///
-/// A 20 × 20 cell-centred grid on a square (the count is kept for other aspect ratios, with
+/// A 14 × 14 cell-centred grid on a square (the count is kept for other aspect ratios, with
 /// near-square cells). The midpoint rule's error is O(h²) away from the centre of rotation: the
-/// discrete friction wrench is within 0.2 % of the limit of the continuous §1 integral over a
-/// spread of rotation centres (test `support_discretisation`), and the simulated §3 sticking
-/// twists are within 0.1 % of the exact ones (test `sticking_push_matches_exact_twist`), far
-/// inside the 3 % asked. 1600 points changed the §3 twists by < 0.05 %, at 4× the cost.
-pub const DEFAULT_SUPPORT_POINTS: usize = 400;
+/// discrete friction wrench is within 0.41 % of the limit of the continuous §1 integral over a
+/// spread of rotation centres (test `support_discretisation`, 0.18 % at 20 × 20), and the
+/// simulated §3 sticking twists are within 0.16 % of the exact ones (test
+/// `sticking_push_matches_exact_twist`; 0.10 % at 20 × 20), far inside the 3 % asked. The floor
+/// friction is the largest cost of a step with furniture in it (benches/sim_step), and 400 points
+/// cost twice what 196 do for no visible gain.
+pub const DEFAULT_SUPPORT_POINTS: usize = 196;
 
 /// The footprint of an object, in the object's own frame (metres).
 #[derive(Clone, Debug, PartialEq)]

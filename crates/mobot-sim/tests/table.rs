@@ -29,7 +29,7 @@ fn our_integral_reproduces_the_table() {
     assert!((c_rect(1.0, 1.0) - 0.382598).abs() < 1e-6);
 }
 
-/// The 20 × 20 default support reproduces the continuous friction wrench (§1 integral) to well
+/// The 14 × 14 default support reproduces the continuous friction wrench (§1 integral) to well
 /// under 1 % over a spread of rotation centres, inside and outside the footprint.
 #[test]
 fn support_discretisation() {
