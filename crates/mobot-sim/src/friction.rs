@@ -523,10 +523,20 @@ impl FloorFriction {
         let (m, inertia) = (self.mass, self.inertia);
         let ke2 =
             m * (v_star[0] * v_star[0] + v_star[1] * v_star[1]) + inertia * v_star[2] * v_star[2];
-        if ke2 > params.kappa * dt * self.dissipation(v_star, g) {
-            // Fast sliding: explicit wrench at the twist the body actually moved with.
-            let dir = if v_n != [0.0; 3] { v_n } else { v_star };
-            let f = self.sliding_wrench(dir, g);
+        // Fast sliding: explicit wrench at the twist the body actually moved with. While the body
+        // keeps its direction, −F(dir)·v* is H(v*) (to within 1 %) and saves a second pass over
+        // the support; when it turns, H(v*) is computed.
+        let dir = if v_n != [0.0; 3] { v_n } else { v_star };
+        let f = self.sliding_wrench(dir, g);
+        let metric =
+            |a: [f64; 3], b: [f64; 3]| m * (a[0] * b[0] + a[1] * b[1]) + inertia * a[2] * b[2];
+        let aligned = metric(dir, v_star) >= 0.99 * (metric(dir, dir) * ke2).sqrt();
+        let dissipated = if aligned {
+            -(f[0] * v_star[0] + f[1] * v_star[1] + f[2] * v_star[2])
+        } else {
+            self.dissipation(v_star, g)
+        };
+        if ke2 > params.kappa * dt * dissipated {
             self.warm.iter_mut().for_each(|l| *l = [0.0; 2]);
             self.last_regime = FrictionRegime::SlideExplicit;
             return [

@@ -79,6 +79,8 @@ pub struct WorldConfig {
     pub solver_iterations: usize,
     /// rapier's Gauss–Seidel iterations inside each substep: enough for the pusher–object
     /// contact (normal and tangential rows coupled through the object's inertia) to converge.
+    /// Four suffice: the mechanics tests' worst error (§3 twists, 0.16 %) is the same at 4, 8
+    /// and 16, and a step costs 10-15 % less than at 16 (benches/sim_step).
     pub pgs_iterations: usize,
     /// Floor-friction solve settings.
     pub friction: FrictionSolverParams,
@@ -98,7 +100,7 @@ impl Default for WorldConfig {
             max_speed: 20.0,
             max_angular_speed: 200.0,
             solver_iterations: 1,
-            pgs_iterations: 16,
+            pgs_iterations: 4,
             friction: FrictionSolverParams::default(),
             contact_stiffness: (1000.0, 1.0),
         }
