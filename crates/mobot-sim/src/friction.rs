@@ -40,7 +40,7 @@ use crate::rng::SeededStream;
 /// `libm::hypot` and much cheaper in the per-point loops; the magnitudes here cannot overflow.
 #[inline]
 fn norm(v: [f64; 2]) -> f64 {
-    libm::sqrt(v[0] * v[0] + v[1] * v[1])
+    (v[0] * v[0] + v[1] * v[1]).sqrt()
 }
 
 /// Support points and their pressure weights, in the body's own frame (metres).
@@ -480,15 +480,13 @@ impl FloorFriction {
         let mut f = [0.0; 3];
         for (r, w) in self.rel.iter().zip(&self.support.weights) {
             let u = [v[0] - v[2] * r[1], v[1] + v[2] * r[0]];
-            let s = norm(u);
-            if s > 0.0 {
-                let c = k * w / s;
-                let fx = -c * u[0];
-                let fy = -c * u[1];
-                f[0] += fx;
-                f[1] += fy;
-                f[2] += r[0] * fy - r[1] * fx;
-            }
+            // Branch-free so the loop vectorises: a point at rest (u = 0) adds exactly nothing.
+            let c = k * w / norm(u).max(f64::MIN_POSITIVE);
+            let fx = -c * u[0];
+            let fy = -c * u[1];
+            f[0] += fx;
+            f[1] += fy;
+            f[2] += r[0] * fy - r[1] * fx;
         }
         f
     }
