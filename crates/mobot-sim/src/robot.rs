@@ -155,6 +155,9 @@ pub struct EncoderNoise {
     pub rotation_walk: f64,
     /// Heading drift while translating, radians per √metre travelled.
     pub drift_walk: f64,
+    /// The random walks are drawn once per this many seconds, with the variance of the travel in
+    /// it (the same distribution as one draw per step, at a tenth of the cost at 1 kHz).
+    pub period: f64,
 }
 
 impl EncoderNoise {
@@ -164,6 +167,7 @@ impl EncoderNoise {
         translation_walk: 0.0,
         rotation_walk: 0.0,
         drift_walk: 0.0,
+        period: 0.01,
     };
 
     /// The presets' encoders (assumed, order of magnitude of a good synchro-drive base): 0.3 %
@@ -173,6 +177,7 @@ impl EncoderNoise {
         translation_walk: 0.001,
         rotation_walk: 0.2 * core::f64::consts::PI / 180.0,
         drift_walk: 0.5 * core::f64::consts::PI / 180.0,
+        period: 0.01,
     };
 }
 
@@ -525,6 +530,9 @@ impl RobotSpec {
             }
         }
         let so = &self.sonar;
+        if !pos(self.encoder_noise.period) {
+            return Err("the encoders' noise period must be finite and positive".into());
+        }
         if !(nonneg(so.min_range)
             && pos(so.max_range)
             && pos(so.period)
@@ -614,6 +622,8 @@ pub(crate) struct RobotModule {
     last_truth: [f64; 3],
     /// The heading at insertion (rad), to which the unwrapped rotation is added.
     heading0: f64,
+    /// |travel| and |turn| since the last draw of the encoders' random walks, and the time.
+    walk_pending: [f64; 3],
 }
 
 /// Per-robot stream labels (the robot's body index is mixed in).
@@ -657,6 +667,7 @@ impl RobotModule {
             sonar_rng,
             last_truth: [truth[0], truth[1], 0.0],
             heading0: truth[2],
+            walk_pending: [0.0; 3],
             spec,
         }
     }
@@ -753,26 +764,35 @@ impl RobotModule {
         let [x0, y0, t0] = self.last_truth;
         let [x1, y1, t1] = truth;
         let mid = self.heading0 + 0.5 * (t0 + t1);
-        let ds = (x1 - x0) * libm::cos(mid) + (y1 - y0) * libm::sin(mid);
+        let (sin_mid, cos_mid) = libm::sincos(mid);
+        let ds = (x1 - x0) * cos_mid + (y1 - y0) * sin_mid;
         let dth = t1 - t0;
         let n = self.spec.encoder_noise;
-        let (g1, g2, g3) = (
-            self.encoder_rng.gaussian(),
-            self.encoder_rng.gaussian(),
-            self.encoder_rng.gaussian(),
-        );
-        let ds_enc = ds * self.scale[0] + n.translation_walk * libm::sqrt(ds.abs()) * g1;
-        let dth_enc = dth * self.scale[1]
-            + n.rotation_walk * libm::sqrt(dth.abs()) * g2
-            + n.drift_walk * libm::sqrt(ds.abs()) * g3;
+        let mut ds_enc = ds * self.scale[0];
+        let mut dth_enc = dth * self.scale[1];
+        // The random walks, drawn once per `period` with the variance of the travel in it.
+        let p = &mut self.walk_pending;
+        p[0] += ds.abs();
+        p[1] += dth.abs();
+        p[2] += dt;
+        if p[2] >= n.period - 0.5 * dt {
+            let noisy = n.translation_walk != 0.0 || n.rotation_walk != 0.0 || n.drift_walk != 0.0;
+            if noisy {
+                let (g1, g2, g3) = (
+                    self.encoder_rng.gaussian(),
+                    self.encoder_rng.gaussian(),
+                    self.encoder_rng.gaussian(),
+                );
+                ds_enc += n.translation_walk * libm::sqrt(p[0]) * g1;
+                dth_enc +=
+                    n.rotation_walk * libm::sqrt(p[1]) * g2 + n.drift_walk * libm::sqrt(p[0]) * g3;
+            }
+            *p = [0.0; 3];
+        }
         self.last_truth = truth;
         let [ox, oy, oth] = self.odometry;
-        let h = oth + 0.5 * dth_enc;
-        self.odometry = [
-            ox + ds_enc * libm::cos(h),
-            oy + ds_enc * libm::sin(h),
-            oth + dth_enc,
-        ];
+        let (sin_h, cos_h) = libm::sincos(oth + 0.5 * dth_enc);
+        self.odometry = [ox + ds_enc * cos_h, oy + ds_enc * sin_h, oth + dth_enc];
         for (i, (d, v)) in [
             (ds_enc, ds / dt * self.scale[0]),
             (dth_enc, dth / dt * self.scale[1]),
@@ -828,6 +848,9 @@ impl RobotModule {
         }
         h(self.bumpers.0 as u64);
         h(self.encoder_rng.state());
+        for x in self.walk_pending {
+            h(x.to_bits());
+        }
         h(self.sonar_rng.state());
     }
 }
