@@ -190,6 +190,11 @@ struct Body {
     last_rot: [f64; 2],
     /// A robot's modules, shared with its [`SimBus`] handles.
     robot: Option<Arc<Mutex<RobotModule>>>,
+    /// The twist (world frame: vx, vy, ω) handed to rapier this step, and what rapier's contact
+    /// solve added to it: the contact impulse over the mass, which the next step's floor
+    /// friction counts as load.
+    v_before: [f64; 3],
+    contact_dv: [f64; 3],
 }
 
 /// The physical world: rapier2d seen from above (no gravity in the plane) with floor friction from
@@ -397,6 +402,8 @@ impl World {
             turned: 0.0,
             last_rot: [rot.cos() as f64, rot.sin() as f64],
             robot: None,
+            v_before: [0.0; 3],
+            contact_dv: [0.0; 3],
         });
         BodyId(self.bodies.len() - 1)
     }
@@ -1002,17 +1009,31 @@ impl World {
             let lin = to_body(vx, vy);
             let v_n = [lin[0], lin[1], w];
             let fb = to_body(b.force[0], b.force[1]);
+            // The load includes what the contacts pushed last step (they push again this step,
+            // after friction, in rapier's solve): friction is solved against external and
+            // contact load together and the expected contact impulse taken back out, so a push
+            // through a contact inside the limit surface leaves the body at rest instead of
+            // creeping by F·dt/m a step.
+            let cl = to_body(b.contact_dv[0], b.contact_dv[1]);
+            let contact = [cl[0], cl[1], b.contact_dv[2]];
             let v_star = [
-                v_n[0] + dt * fb[0] / b.mass,
-                v_n[1] + dt * fb[1] / b.mass,
-                v_n[2] + dt * b.torque / b.inertia,
+                v_n[0] + dt * fb[0] / b.mass + contact[0],
+                v_n[1] + dt * fb[1] / b.mass + contact[1],
+                v_n[2] + dt * b.torque / b.inertia + contact[2],
             ];
-            let out = fr.solve(v_n, v_star, dt, g, &params);
+            let solved = fr.solve(v_n, v_star, dt, g, &params);
+            let out = [
+                solved[0] - contact[0],
+                solved[1] - contact[1],
+                solved[2] - contact[2],
+            ];
+            let wl = [c * out[0] - s * out[1], s * out[0] + c * out[1]];
             if out != v_n {
-                let wl = [c * out[0] - s * out[1], s * out[0] + c * out[1]];
                 rb.set_linvel(v32(wl), true);
                 rb.set_angvel(out[2] as f32, true);
             }
+            let (lv, av) = (rb.linvel(), rb.angvel());
+            b.v_before = [lv.x as f64, lv.y as f64, av as f64];
         }
         for b in self.bodies.iter() {
             let Some(module) = &b.robot else {
@@ -1049,6 +1070,16 @@ impl World {
             return Err(SimError::BlowUp(b));
         }
         for b in self.bodies.iter_mut() {
+            if b.friction.is_some() {
+                let rb = &self.physics.bodies[b.handle];
+                let (lv, av) = (rb.linvel(), rb.angvel());
+                let after = [lv.x as f64, lv.y as f64, av as f64];
+                b.contact_dv = [
+                    after[0] - b.v_before[0],
+                    after[1] - b.v_before[1],
+                    after[2] - b.v_before[2],
+                ];
+            }
             let r = self.physics.bodies[b.handle].rotation();
             let now = [r.cos() as f64, r.sin() as f64];
             let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
