@@ -822,6 +822,13 @@ impl RobotModule {
         self.now = now;
     }
 
+    /// Makes `truth` (x, y, unwrapped rotation) the encoders' reference after a teleport, the
+    /// unwrapped rotation counting from `heading0`.
+    pub(crate) fn reanchor(&mut self, truth: [f64; 3], heading0: f64) {
+        self.last_truth = truth;
+        self.heading0 = heading0;
+    }
+
     /// The bumper switches as last sampled.
     pub(crate) fn bumpers(&self) -> BumperMask {
         self.bumpers

@@ -309,6 +309,13 @@ impl World {
     /// Changes the fixed physics rate.
     pub fn set_physics_hz(&mut self, hz: f64) -> Result<(), SimError> {
         finite_pos("physics_hz", hz)?;
+        if self.steps > 0 {
+            // time = steps · dt: a new dt would rewrite the past.
+            return Err(invalid(
+                "physics_hz",
+                "can only be set before the first step",
+            ));
+        }
         self.config.physics_hz = hz;
         self.dt = 1.0 / hz;
         self.physics.integration_parameters.dt = self.dt as f32;
@@ -682,11 +689,12 @@ impl World {
                         self.physics
                             .cast_ray(&ray, sonar.max_range as f32, true, filter)
                             .map(|(_, toi)| toi as f64)
+                            // Echoes inside the blanking range are lost, not the ones behind.
+                            .filter(|&r| r >= sonar.min_range)
                     })
                     .fold(None, |best: Option<f64>, r| {
                         Some(best.map_or(r, |b| b.min(r)))
-                    })
-                    .filter(|&r| r >= sonar.min_range);
+                    });
                 pings.push((k, hit));
             }
             m.sense([tx, ty, b.turned], dt, now, mask, &pings);
@@ -769,9 +777,21 @@ impl World {
             .set_position(RPose::new(v32([pose.x, pose.y]), pose.theta as f32), true);
         let r = *self.physics.bodies[h].rotation();
         let b = self.body_mut(id)?;
-        b.last_rot = [r.cos() as f64, r.sin() as f64];
+        let now = [r.cos() as f64, r.sin() as f64];
+        let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
+        // The body did turn: the unwrapped rotation takes the teleport's turn too.
+        b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
+        b.last_rot = now;
+        b.contact_dv = [0.0; 3];
         if let Some(f) = b.friction.as_mut() {
             f.forget_held_impulses();
+        }
+        // A robot's encoders see motion, not teleports: re-anchor them at the new pose.
+        if let Some(m) = &b.robot {
+            let turned = b.turned;
+            m.lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .reanchor([pose.x, pose.y, turned], pose.theta - turned);
         }
         Ok(())
     }
