@@ -280,10 +280,16 @@ fn key_path_at(text: &str, at: usize) -> String {
     let mut counts: Vec<(String, usize)> = Vec::new();
     let mut key = String::new();
     let mut offset = 0;
+    // Brackets still open from earlier lines: inside a multi-line array no line is a header.
+    let mut depth: i32 = 0;
     for line in text.split_inclusive('\n') {
         let end = offset + line.len();
         let t = line.trim();
-        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+        let in_value = depth > 0;
+        depth += bracket_balance(line);
+        if in_value {
+            // A continuation line of a value: keep the key of the line that opened it.
+        } else if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
             let name = name.trim().to_string();
             let n = match counts.iter_mut().find(|(k, _)| *k == name) {
                 Some((_, n)) => {
@@ -307,12 +313,14 @@ fn key_path_at(text: &str, at: usize) -> String {
                 None => name.to_string(),
             };
         }
-        if at < end || end == text.len() {
-            if !t.starts_with('[') {
-                if let Some((k, _)) = t.split_once('=') {
-                    key = k.trim().trim_matches('"').to_string();
-                }
+        if !in_value && !t.starts_with('[') {
+            if let Some((k, _)) = t.split_once('=') {
+                key = k.trim().trim_matches('"').to_string();
             }
+        } else if !in_value {
+            key.clear();
+        }
+        if at < end || end == text.len() {
             break;
         }
         offset = end;
@@ -322,6 +330,21 @@ fn key_path_at(text: &str, at: usize) -> String {
         (false, true) => header,
         (false, false) => format!("{header}.{key}"),
     }
+}
+
+/// `[` minus `]` on `line` outside strings and comments (table headers balance to zero).
+fn bracket_balance(line: &str) -> i32 {
+    let (mut n, mut in_string) = (0, false);
+    for c in line.chars() {
+        match c {
+            '"' => in_string = !in_string,
+            '#' if !in_string => break,
+            '[' if !in_string => n += 1,
+            ']' if !in_string => n -= 1,
+            _ => {}
+        }
+    }
+    n
 }
 
 /// The file as serde reads it: every key known, spans kept for the values that get checked.
@@ -426,6 +449,20 @@ struct Check<'a> {
     src: Source<'a>,
 }
 
+/// Largest coordinate or angle, mm or degrees: 1 km, and ten turns (the physics runs in f32,
+/// which keeps millimetres only to about 10 km from the origin).
+const MAX_COORDINATE: f64 = 1.0e6;
+/// Physics rates, Hz: slower than 10 Hz cannot resolve a push; faster than 100 kHz only burns time.
+const PHYSICS_HZ: (f64, f64) = (10.0, 100_000.0);
+/// Friction coefficients: rubber on concrete is about 1; above 5 is no floor or surface.
+const MAX_FRICTION: f64 = 5.0;
+/// Masses, kg: from a few grams to ten tonnes (f32 keeps the contact solve sound).
+const MASS: (f64, f64) = (0.001, 10_000.0);
+/// Sizes (box sides, wall thickness), mm: 1 mm to 100 m.
+const SIZE: (f64, f64) = (1.0, 100_000.0);
+/// Longest goal timeout, simulated seconds (a day).
+const MAX_TIMEOUT: f64 = 86_400.0;
+
 /// Default object-robot friction when a file gives none.
 const DEFAULT_SURFACE_FRICTION: f64 = 0.3;
 /// Default wall thickness, mm.
@@ -460,6 +497,19 @@ impl Check<'_> {
         }
     }
 
+    /// A value in `[lo, hi]`; `what` says what the value is.
+    fn within(&self, v: &Spanned<f64>, lo: f64, hi: f64, what: &str) -> Result<f64, ScenarioError> {
+        let x = self.finite(v)?;
+        if (lo..=hi).contains(&x) {
+            Ok(x)
+        } else {
+            self.fail(
+                v.span(),
+                format!("must be between {lo} and {hi} ({what}), got {x}"),
+            )
+        }
+    }
+
     fn non_negative(&self, v: &Spanned<f64>) -> Result<f64, ScenarioError> {
         let x = self.finite(v)?;
         if x >= 0.0 {
@@ -471,10 +521,17 @@ impl Check<'_> {
 
     fn finite_all<const N: usize>(&self, v: &Spanned<[f64; N]>) -> Result<[f64; N], ScenarioError> {
         let a = *v.get_ref();
-        match a.iter().find(|x| !x.is_finite()) {
+        match a
+            .iter()
+            .find(|x| !x.is_finite() || x.abs() > MAX_COORDINATE)
+        {
+            Some(x) if x.is_finite() => self.fail(
+                v.span(),
+                format!("every value must be within ±{MAX_COORDINATE} (mm, or degrees), got {x}"),
+            ),
             Some(x) => self.fail(
                 v.span(),
-                format!("every coordinate must be a finite number, got {x}"),
+                format!("every value must be a finite number, got {x}"),
             ),
             None => Ok(a),
         }
@@ -492,8 +549,14 @@ impl Check<'_> {
                 format!("needs at least {least} points, got {}", p.len()),
             );
         }
-        if p.iter().flatten().any(|x| !x.is_finite()) {
-            return self.fail(v.span(), "every coordinate must be a finite number");
+        if p.iter()
+            .flatten()
+            .any(|x| !x.is_finite() || x.abs() > MAX_COORDINATE)
+        {
+            return self.fail(
+                v.span(),
+                format!("every coordinate must be a finite number within ±{MAX_COORDINATE} mm"),
+            );
         }
         Ok(p.clone())
     }
@@ -563,13 +626,14 @@ impl Check<'_> {
         let mut w = WorldEntry::default();
         let Some(raw) = raw else { return Ok(w) };
         if let Some(v) = &raw.physics_hz {
-            w.physics_hz = self.positive(v)?;
+            w.physics_hz =
+                self.within(v, PHYSICS_HZ.0, PHYSICS_HZ.1, "physics steps per second")?;
         }
         if let Some(v) = &raw.control_hz {
             w.control_hz = self.positive(v)?;
         }
         if let Some(v) = &raw.floor_friction {
-            w.floor_friction = self.non_negative(v)?;
+            w.floor_friction = self.within(v, 0.0, MAX_FRICTION, "a friction coefficient")?;
         }
         let ratio = w.physics_hz / w.control_hz;
         if ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9 {
@@ -630,10 +694,19 @@ impl Check<'_> {
             "box" => match &o.size {
                 Some(size) => {
                     let s = self.finite_all(size)?;
-                    if s[0] <= 0.0 || s[1] <= 0.0 {
+                    if s.iter().any(|x| !(SIZE.0..=SIZE.1).contains(x)) {
                         return self.fail(
                             size.span(),
-                            format!("width and depth must be positive, got {s:?}"),
+                            format!(
+                                "width and depth must be between {} and {} mm, got {s:?}",
+                                SIZE.0, SIZE.1
+                            ),
+                        );
+                    }
+                    if s[0].max(s[1]) > 1000.0 * s[0].min(s[1]) {
+                        return self.fail(
+                            size.span(),
+                            format!("a box at most 1000 times longer than wide, got {s:?}"),
                         );
                     }
                     ShapeEntry::Box { size: s }
@@ -675,13 +748,13 @@ impl Check<'_> {
             line: self.line(&o.name),
             shape,
             pose: self.finite_all(&o.pose)?,
-            mass: self.positive(&o.mass)?,
+            mass: self.within(&o.mass, MASS.0, MASS.1, "kilograms")?,
             friction: match &o.friction {
-                Some(f) => self.non_negative(f)?,
+                Some(f) => self.within(f, 0.0, MAX_FRICTION, "a friction coefficient")?,
                 None => floor_friction,
             },
             surface_friction: match &o.surface_friction {
-                Some(f) => self.non_negative(f)?,
+                Some(f) => self.within(f, 0.0, MAX_FRICTION, "a friction coefficient")?,
                 None => DEFAULT_SURFACE_FRICTION,
             },
             cof: match &o.cof {
@@ -694,11 +767,14 @@ impl Check<'_> {
     fn wall(&self, w: &raw::Wall, names: &mut Vec<String>) -> Result<WallEntry, ScenarioError> {
         let name = self.name(&w.name, names)?;
         let (start, end) = (self.finite_all(&w.start)?, self.finite_all(&w.end)?);
-        if start == end {
-            return self.fail(w.end.span(), "a wall's ends must differ");
+        if (end[0] - start[0]).hypot(end[1] - start[1]) < SIZE.0 {
+            return self.fail(
+                w.end.span(),
+                format!("a wall's ends must be at least {} mm apart", SIZE.0),
+            );
         }
         let thickness = match &w.thickness {
-            Some(t) => self.positive(t)?,
+            Some(t) => self.within(t, SIZE.0, SIZE.1, "millimetres")?,
             None => DEFAULT_WALL_THICKNESS,
         };
         Ok(WallEntry {
@@ -718,7 +794,13 @@ impl Check<'_> {
             None => None,
         };
         let needs_object = raw.turned.is_some() || raw.reach.is_some() || raw.follow.is_some();
-        if needs_object && object.is_none() {
+        if !needs_object {
+            return self.fail(
+                g.span(),
+                "a goal needs at least one of `turned`, `reach` or `follow`",
+            );
+        }
+        if object.is_none() {
             return self.fail(
                 g.span(),
                 "the goal needs `object = \"name\"`: which object must turn, reach or follow",
@@ -747,13 +829,13 @@ impl Check<'_> {
         Ok(Goal {
             object,
             turned: match &raw.turned {
-                Some(t) => Some(self.finite(t)?),
+                Some(t) => Some(self.positive(t)?),
                 None => None,
             },
             reach,
             follow,
             timeout: match &raw.timeout {
-                Some(t) => self.positive(t)?,
+                Some(t) => self.within(t, 0.001, MAX_TIMEOUT, "simulated seconds")?,
                 None => DEFAULT_TIMEOUT,
             },
         })

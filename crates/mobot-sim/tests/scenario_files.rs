@@ -139,7 +139,13 @@ fn bad_values_name_the_key() {
             "mass = 30.0",
             "mass = -3",
             "object[0].mass",
-            "must be positive",
+            "between 0.001 and 10000",
+        ),
+        (
+            "mass = 30.0",
+            "mass = 1e39",
+            "object[0].mass",
+            "between 0.001 and 10000",
         ),
         ("mass = 30.0", "mass = nan", "object[0].mass", "finite"),
         (
@@ -152,7 +158,19 @@ fn bad_values_name_the_key() {
             "friction = 0.5\nsurface",
             "friction = -0.1\nsurface",
             "object[0].friction",
-            "zero or more",
+            "between 0 and 5",
+        ),
+        (
+            "friction = 0.5\nsurface",
+            "friction = 1e30\nsurface",
+            "object[0].friction",
+            "between 0 and 5",
+        ),
+        (
+            "floor_friction = 0.5",
+            "floor_friction = 9",
+            "world.floor_friction",
+            "between 0 and 5",
         ),
         (
             "pose = [0.0, 0.0, 0.0]",
@@ -167,10 +185,22 @@ fn bad_values_name_the_key() {
             "finite",
         ),
         (
+            "pose = [0.0, 0.0, 0.0]",
+            "pose = [0.0, 0.0, 1e30]",
+            "object[0].pose",
+            "within ±",
+        ),
+        (
             "size = [600, 400]",
             "size = [600, 0]",
             "object[1].size",
-            "positive",
+            "between 1 and 100000",
+        ),
+        (
+            "size = [600, 400]",
+            "size = [100000, 1]",
+            "object[1].size",
+            "1000 times",
         ),
         (
             "model = \"tommy\"",
@@ -200,7 +230,13 @@ fn bad_values_name_the_key() {
             "physics_hz = 1000",
             "physics_hz = 0",
             "world.physics_hz",
-            "positive",
+            "between 10 and 100000",
+        ),
+        (
+            "physics_hz = 1000",
+            "physics_hz = 0.001",
+            "world.physics_hz",
+            "between 10 and 100000",
         ),
         (
             "path = [[0, 0], [5000, 0]]",
@@ -214,7 +250,8 @@ fn bad_values_name_the_key() {
             "goal.object",
             "no object is named `chair`",
         ),
-        ("timeout = 900", "timeout = -1", "goal.timeout", "positive"),
+        ("timeout = 900", "timeout = -1", "goal.timeout", "between"),
+        ("turned = 1080", "turned = -5", "goal.turned", "positive"),
         (
             "name = \"tommy\"",
             "name = \"lily\"",
@@ -231,7 +268,13 @@ fn bad_values_name_the_key() {
             "end = [3000.0, 2000.0]",
             "end = [-3000.0, 2000.0]",
             "wall[0].end",
-            "ends must differ",
+            "at least 1 mm apart",
+        ),
+        (
+            "thickness = 100.0",
+            "thickness = 1e-9",
+            "wall[0].thickness",
+            "between 1 and 100000",
         ),
         ("seed = 3", "seed = -3", "seed", "zero or more"),
     ] {
@@ -258,6 +301,23 @@ fn missing_keys_that_a_shape_or_program_needs() {
         "shape = \"polygon\"\npoints = [[0, 0], [1000, 0], [2000, 0]]\n",
     );
     assert!(e.message.contains("no area"), "{e}");
+}
+
+#[test]
+fn a_goal_must_ask_for_something() {
+    let (e, _) = error("turned = 1080\n", "");
+    assert_eq!(e.key, "goal");
+    assert!(e.message.contains("at least one of"), "{e}");
+}
+
+#[test]
+fn the_key_after_a_multi_line_array_is_named_right() {
+    let (e, text) = error(
+        "shape = \"couch\"\npose = [0.0, 0.0, 0.0]\nmass = 30.0",
+        "shape = \"polygon\"\npoints = [\n  [0, 0],\n  [800, 0],\n  [800, 300],\n]\npose = [0.0, 0.0, 0.0]\nmass = -1",
+    );
+    assert_eq!(e.key, "object[0].mass", "{e}");
+    assert_eq!(e.line, line_of(&text, "mass = -1"));
 }
 
 #[test]
