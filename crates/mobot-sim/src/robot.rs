@@ -48,16 +48,18 @@
 //!
 //! The axes' `position` and `velocity` come from the encoders, as on the real motion controller:
 //! each physics step the true travel along the heading `Δs` and the true turn `Δθ` are read with
-//! a per-robot scale error (drawn once) plus random-walk noise, and integrated. A `'by` move
+//! a per-robot scale error (drawn once), and random-walk noise with the variance of the travel is
+//! added once per [`EncoderNoise::period`]; the result is integrated. A `'by` move
 //! therefore stops when the *encoders* say it covered the distance; ground truth is the world's
 //! [`World::pose`](crate::World::pose). Encoders see no sideways slip.
 //!
 //! # Bumpers and sonar
 //!
-//! Every physics step each switch ray-casts its stroke (rapier scene query, the robot's own
-//! body excluded) and is closed if anything lies on it. Each sonar unit, in turn within its
-//! ring's period, casts one ray (no beam width) and reads the first hit beyond its minimum
-//! range, with Gaussian range noise; other units keep their last reading.
+//! Once per [`RobotSpec::bumper_period`] (on the physics step that ends it) each switch ray-casts
+//! its stroke (rapier scene query, the robot's own body excluded) and is closed if anything lies
+//! on it. Each sonar unit, in turn within its ring's period, casts [`SonarSpec::beam_rays`] rays
+//! across its beam and reads the nearest hit beyond its minimum range, with Gaussian range
+//! noise; other units keep their last reading.
 //!
 //! # Commands and time
 //!
@@ -115,7 +117,7 @@ impl BumperSwitch {
     }
 }
 
-/// A ring of `n` radial switches on a disc of `radius`, numbered clockwise from the back like
+/// A ring of `n` radial switches on a disc of `radius`, numbered counter-clockwise from the back like
 /// the mock's: switch `i` at bearing `−180° + (i + ½)·360°/n`, so for even `n` the front pair is
 /// `n/2 − 1` (right, −180°/n) and `n/2` (left, +180°/n).
 pub fn ring_of_switches(n: usize, radius: f64, travel: f64) -> Vec<BumperSwitch> {
@@ -181,8 +183,8 @@ impl EncoderNoise {
     };
 }
 
-/// One sonar unit: a single ray from `origin` along `bearing` (robot frame). The beam's width is
-/// not modelled (a ray, not a cone).
+/// One sonar unit at `origin` pointing along `bearing` (robot frame); its beam's width is the
+/// ring's [`SonarSpec::beam_width`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SonarUnit {
     /// Where it points, radians from the heading (counter-clockwise).
@@ -846,10 +848,40 @@ impl RobotModule {
 
     pub(crate) fn hash_into(&self, h: &mut impl FnMut(u64)) {
         for a in &self.axes {
-            for x in [a.position, a.velocity, a.v_ref, a.bias, a.motor.effort] {
+            for x in [
+                a.position,
+                a.velocity,
+                a.v_ref,
+                a.bias,
+                a.motor.effort,
+                a.motor.saturated_for,
+            ] {
                 h(x.to_bits());
             }
+            let (tag, arg) = match a.mode {
+                Mode::Hold => (0, 0.0),
+                Mode::Velocity(s) => (1, s),
+                Mode::Distance(d) => (2, d),
+                Mode::Compliant => (3, 0.0),
+            };
+            h(tag);
+            h(arg.to_bits());
+            h(u64::from(a.stalled) | u64::from(a.done) << 1);
         }
+        for p in self.params {
+            h(p.map_or(u64::MAX, |v| u64::from(v.to_bits())));
+        }
+        h(u64::from(self.resets));
+        for x in self.scale.into_iter().chain(self.last_truth) {
+            h(x.to_bits());
+        }
+        for r in &self.sonar {
+            h(r.map_or(u64::MAX, f64::to_bits));
+        }
+        for c in &self.leds {
+            h(*c as u64);
+        }
+        h(u64::from(self.buttons));
         for x in self.odometry {
             h(x.to_bits());
         }

@@ -510,15 +510,6 @@ impl Check<'_> {
         }
     }
 
-    fn non_negative(&self, v: &Spanned<f64>) -> Result<f64, ScenarioError> {
-        let x = self.finite(v)?;
-        if x >= 0.0 {
-            Ok(x)
-        } else {
-            self.fail(v.span(), format!("must be zero or more, got {x}"))
-        }
-    }
-
     fn finite_all<const N: usize>(&self, v: &Spanned<[f64; N]>) -> Result<[f64; N], ScenarioError> {
         let a = *v.get_ref();
         match a

@@ -586,11 +586,13 @@ impl World {
         self.physics
             .colliders
             .insert_with_parent(c, handle, &mut self.physics.bodies);
-        let index = self.bodies.len();
+        // Noise streams follow the robot's place among the robots, so adding an object or a wall
+        // does not change any robot's noise.
+        let robot_index = self.bodies.iter().filter(|b| b.robot.is_some()).count();
         let module = RobotModule::new(
             spec.clone(),
             self.config.seed,
-            index,
+            robot_index,
             [pose.x, pose.y, pose.theta],
             self.instant(),
         );

@@ -106,3 +106,53 @@ fn an_echo_inside_the_blanking_range_does_not_hide_the_wall_behind() {
         "{range:?}, expected {expected:.1}"
     );
 }
+
+/// A noisy TOMMY drives 1 m and turns; returns its odometry. `clutter` adds a far box first.
+fn odometry_after_a_drive(clutter: bool) -> mobot_core::bus::Pose {
+    let mut w = World::new(WorldConfig {
+        seed: 5,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    if clutter {
+        w.add_object(
+            "far",
+            &ObjectSpec::new(
+                Shape::Box {
+                    width: 0.5,
+                    depth: 0.5,
+                },
+                5.0,
+            ),
+            Pose {
+                x: 50.0,
+                y: 50.0,
+                theta: 0.0,
+            },
+        )
+        .unwrap();
+    }
+    let (_, bus) = w
+        .add_robot("r", &RobotSpec::tommy(), Pose::default())
+        .unwrap();
+    let r = Robot::new(bus);
+    let mut m = pin!(async {
+        r.translate().by(1000.0).await?;
+        r.rotate().by(90.0).await
+    });
+    let mut cx = Context::from_waker(Waker::noop());
+    while m.as_mut().poll(&mut cx).is_pending() {
+        w.step_n(10).unwrap();
+    }
+    r.odometry().unwrap()
+}
+
+#[test]
+fn a_robots_noise_does_not_depend_on_the_other_bodies() {
+    let (plain, cluttered) = (odometry_after_a_drive(false), odometry_after_a_drive(true));
+    assert_eq!(
+        plain, cluttered,
+        "an extra object shifted the robot's noise streams"
+    );
+    assert_ne!(plain.x.0, 1000.0, "and the encoders are noisy");
+}
