@@ -73,10 +73,14 @@ impl Runner {
                 ),
             });
         }
+        let steps_per_tick = ratio.round() as u64;
+        // The cores read the bumpers at each tick: sample them on the step before it.
+        let mut world = world;
+        world.sample_bumpers_every(steps_per_tick);
         Ok(Runner {
             world,
             robots: Vec::new(),
-            steps_per_tick: ratio.round() as u64,
+            steps_per_tick,
             ticks: 0,
             log: Vec::new(),
         })

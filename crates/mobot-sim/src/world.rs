@@ -208,6 +208,10 @@ pub struct World {
     steps: u64,
     time: f64,
     poisoned: Option<BlowUp>,
+    /// When set, every robot's bumpers are sampled every this many steps instead of per its
+    /// `bumper_period`: the runner sets it to its control period so the core always reads them
+    /// fresh.
+    bumper_steps: Option<u64>,
 }
 
 impl std::fmt::Debug for World {
@@ -296,6 +300,7 @@ impl World {
             steps: 0,
             time: 0.0,
             poisoned: None,
+            bumper_steps: None,
         };
         w.set_physics_hz(w.config.physics_hz)?;
         Ok(w)
@@ -649,7 +654,9 @@ impl World {
             let filter = QueryFilter::default()
                 .exclude_rigid_body(b.handle)
                 .exclude_sensors();
-            let bumper_steps = libm::round(m.spec.bumper_period / dt).max(1.0) as u64;
+            let bumper_steps = self
+                .bumper_steps
+                .unwrap_or_else(|| libm::round(m.spec.bumper_period / dt).max(1.0) as u64);
             let mask = if all || steps % bumper_steps == 0 {
                 let mut mask = BumperMask::NONE;
                 for (k, sw) in m.spec.switches.iter().enumerate() {
@@ -895,6 +902,12 @@ impl World {
             }
         }
         Ok(others.len().min(u8::MAX as usize) as u8)
+    }
+
+    /// Samples every robot's bumpers once per `steps` physics steps, on the last step of each
+    /// period, whatever their `bumper_period` (the runner sets its control period here).
+    pub fn sample_bumpers_every(&mut self, steps: u64) {
+        self.bumper_steps = Some(steps.max(1));
     }
 
     /// Pairs of bodies whose shapes interpenetrate by more than `tolerance` metres, with the

@@ -267,3 +267,61 @@ fn an_impediment_long_after_contact_is_not_a_collision() {
     assert!(names.contains(&"impediment"), "{names:?}");
     assert!(!names.contains(&"collision"), "{names:?}");
 }
+
+#[test]
+fn bumpers_are_sampled_on_the_last_step_of_each_control_period() {
+    // At 40 Hz a tick is 25 steps; the runner has the world sample the bumpers on step 25, 50, …
+    // (a 10 ms clock would sample on 30 and 40 too).
+    let mut run = Runner::new(World::new(WorldConfig::default()).unwrap(), 40.0).unwrap();
+    run.world_mut()
+        .add_wall(
+            "wall",
+            &WallSpec {
+                start: [0.5, -1.0],
+                end: [0.5, 1.0],
+                thickness: 0.1,
+                friction: 0.5,
+            },
+        )
+        .unwrap();
+    let id = run
+        .add_robot(
+            "r",
+            &RobotSpec::tommy().noiseless(),
+            Pose {
+                x: 0.45 - R,
+                y: 0.0,
+                theta: 0.0,
+            },
+        )
+        .unwrap();
+    let core = run.core(id).unwrap().clone();
+    let body = run.body(id).unwrap();
+    run.tick().unwrap();
+    assert!(
+        !core.read_bumpers().unwrap().is_empty(),
+        "touching the wall at the first tick's sample"
+    );
+    // Move the robot away one step into the next period: the reading holds until the period ends.
+    run.world_mut().step_n(1).unwrap();
+    run.world_mut()
+        .set_pose(
+            body,
+            Pose {
+                x: 0.0,
+                y: 0.0,
+                theta: 0.0,
+            },
+        )
+        .unwrap();
+    run.world_mut().step_n(23).unwrap();
+    assert!(
+        !core.read_bumpers().unwrap().is_empty(),
+        "no sample before the period's last step"
+    );
+    run.world_mut().step_n(1).unwrap();
+    assert!(
+        core.read_bumpers().unwrap().is_empty(),
+        "sampled on step 50"
+    );
+}
