@@ -1000,10 +1000,16 @@ impl World {
                 });
             }
             let spin = (w as f64).abs();
-            if spin > self.config.max_angular_speed {
+            // Also a blow-up: turning half a turn or more in a step, which the unwrapped rotation
+            // (`turned`) could no longer count.
+            let spin_limit = self
+                .config
+                .max_angular_speed
+                .min(0.5 * core::f64::consts::PI / self.dt);
+            if spin > spin_limit {
                 return fail(BlowUpCause::RunawaySpin {
                     spin,
-                    limit: self.config.max_angular_speed,
+                    limit: spin_limit,
                 });
             }
             if !rb.is_enabled() && b.kind != BodyKind::Wall {
