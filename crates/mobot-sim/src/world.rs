@@ -1000,7 +1000,7 @@ impl World {
                 });
             }
             let spin = (w as f64).abs();
-            // Also a blow-up: turning half a turn or more in a step, which the unwrapped rotation
+            // Also a blow-up: a quarter turn or more in one step, near where the unwrapped rotation
             // (`turned`) could no longer count.
             let spin_limit = self
                 .config
