@@ -2,8 +2,9 @@
 //! box with 80 % of the box's f_max moves it by well under a millimetre in ten seconds; at 120 %
 //! the box slides. (Loads applied straight to the body are tested in quasi_static.rs.)
 
+mod common;
+
 use core::pin::pin;
-use core::task::{Context, Poll, Waker};
 
 use mobot_core::Robot;
 use mobot_core::bus::{Axis, Drive, Wheelbase};
@@ -101,15 +102,7 @@ fn a_robot_pushing_below_the_limit_stalls_and_the_box_stays() {
         )
         .unwrap();
     let r = Robot::new(bus);
-    let mut m = pin!(r.translate().vel(50.0).torque(units));
-    let mut cx = Context::from_waker(Waker::noop());
-    let out = loop {
-        if let Poll::Ready(out) = m.as_mut().poll(&mut cx) {
-            break out;
-        }
-        w.step_n(10).unwrap();
-        assert!(w.time() < 10.0, "no stall in 10 s");
-    };
+    let out = common::run_to_end(&mut w, pin!(r.translate().vel(50.0).torque(units)), 10.0);
     assert!(
         matches!(out, Err(mobot_core::MotionError::Impediment(_))),
         "{out:?}"

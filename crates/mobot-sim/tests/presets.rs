@@ -1,7 +1,9 @@
 //! The `pusher` preset on the bus "moves as commanded regardless of load", where a TOMMY stalls.
 
+mod common;
+
 use core::pin::pin;
-use core::task::{Context, Poll, Waker};
+use core::task::{Context, Waker};
 
 use mobot_core::{MotionError, Outcome, Robot};
 use mobot_sim::{ObjectSpec, Pose, RobotSpec, Shape, World, WorldConfig};
@@ -45,15 +47,8 @@ fn push_heavy_box(
         )
         .unwrap();
     let r = Robot::new(bus);
-    let mut m = pin!(r.translate().by(300.0).vel(vel));
-    let mut cx = Context::from_waker(Waker::noop());
-    for _ in 0..10_000 {
-        if let Poll::Ready(out) = m.as_mut().poll(&mut cx) {
-            return (out, w.pose(b).unwrap().x);
-        }
-        w.step_n(10).unwrap();
-    }
-    panic!("the motion did not end");
+    let out = common::run_to_end(&mut w, pin!(r.translate().by(300.0).vel(vel)), 100.0);
+    (out, w.pose(b).unwrap().x)
 }
 
 #[test]

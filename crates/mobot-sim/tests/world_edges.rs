@@ -1,7 +1,8 @@
 //! Edges of the world's API: teleporting a robot, changing the physics rate, sonar blanking.
 
+mod common;
+
 use core::pin::pin;
-use core::task::{Context, Poll, Waker};
 
 use mobot_core::bus::SonarRing;
 use mobot_core::units::SonarId;
@@ -26,15 +27,7 @@ fn a_teleported_robot_moves_on_from_its_new_pose() {
         "the teleport's turn counts"
     );
     let r = Robot::new(bus);
-    let mut m = pin!(r.translate().by(200.0));
-    let mut cx = Context::from_waker(Waker::noop());
-    let out = loop {
-        if let Poll::Ready(o) = m.as_mut().poll(&mut cx) {
-            break o;
-        }
-        w.step_n(10).unwrap();
-        assert!(w.time() < 10.0, "the 200 mm move never ended");
-    };
+    let out = common::run_to_end(&mut w, pin!(r.translate().by(200.0)), 10.0);
     assert_eq!(out, Ok(Outcome::Completed));
     let p = w.pose(body).unwrap();
     assert!(
@@ -136,14 +129,11 @@ fn odometry_after_a_drive(clutter: bool) -> mobot_core::bus::Pose {
         .add_robot("r", &RobotSpec::tommy(), Pose::default())
         .unwrap();
     let r = Robot::new(bus);
-    let mut m = pin!(async {
+    let drive = pin!(async {
         r.translate().by(1000.0).await?;
         r.rotate().by(90.0).await
     });
-    let mut cx = Context::from_waker(Waker::noop());
-    while m.as_mut().poll(&mut cx).is_pending() {
-        w.step_n(10).unwrap();
-    }
+    common::run_to_end(&mut w, drive, 20.0).unwrap();
     r.odometry().unwrap()
 }
 

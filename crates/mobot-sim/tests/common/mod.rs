@@ -300,3 +300,22 @@ pub fn pusher_in_body(rig: &PushRig) -> [f64; 2] {
     let d = [p.x - o.x, p.y - o.y];
     [c * d[0] + s * d[1], -s * d[0] + c * d[1]]
 }
+
+/// The lockstep loop by hand, for tests that drive one robot program on a bare [`World`]: poll
+/// `fut` once per control tick (10 physics steps at 1 kHz) until it ends; panics if it has not
+/// ended after `seconds` of simulated time.
+pub fn run_to_end<F: std::future::Future>(
+    w: &mut World,
+    mut fut: std::pin::Pin<&mut F>,
+    seconds: f64,
+) -> F::Output {
+    let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
+    let end = w.time() + seconds;
+    loop {
+        if let std::task::Poll::Ready(out) = fut.as_mut().poll(&mut cx) {
+            return out;
+        }
+        assert!(w.time() < end, "the program did not end within {seconds} s");
+        w.step_n(10).unwrap();
+    }
+}
