@@ -325,3 +325,14 @@ fn bumpers_are_sampled_on_the_last_step_of_each_control_period() {
         "sampled on step 50"
     );
 }
+
+#[test]
+fn a_run_gives_the_same_bits_on_another_thread_and_after_other_runs() {
+    // Whatever ran before on a thread, and whichever thread runs it, a seeded run is the same.
+    let here = couch_run(11, 20.0);
+    let _ = couch_run(12, 5.0);
+    let there = std::thread::spawn(|| couch_run(11, 20.0)).join().unwrap();
+    let again = couch_run(11, 20.0);
+    assert_eq!(here, there);
+    assert_eq!(here, again);
+}
