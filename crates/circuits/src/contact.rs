@@ -1,6 +1,6 @@
 //! Reading the bumpers as the report's robots did: which switches face front, left and right on
 //! this robot (from the bus's own geometry, so the same circuit runs on any bumper layout), and
-//! the relative orientation of the contacted face ([JR93]; section 5.1: "our robots can use their
+//! the relative orientation of the contacted face (\[JR93\]; section 5.1: "our robots can use their
 //! pushbutton bumpers to measure the relative angle between their heading and the orientation of
 //! the face").
 

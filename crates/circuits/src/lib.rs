@@ -4,16 +4,31 @@
 //! circuit that cannot see the simulator is portable by construction (section 3's
 //! supermodularity as a dependency rule). Each circuit is an `async fn` over a
 //! [`Robot`](mobot_core::Robot); sequential composition is one `.await` after another,
-//! parallel composition a [`join`](mobot_core::tasks::join).
+//! parallel composition a [`join`](mobot_core::tasks::join) or [`race`](mobot_core::tasks::race).
 //!
-//! Implemented so far: the bumper reading of [`contact`] (`measure_theta`) and [`align`]
-//! (Figure 8). The other circuits and the three protocols follow.
+//! Implemented so far:
+//!
+//! - [`contact`]: the bumper reading (`measure_theta`, the relative orientation sensor);
+//! - [`align`](mod@align): Figure 8's `(align)`, with its approach and seeded random reacquire;
+//! - [`prim_push`](mod@prim_push): `(prim-push)`, a force-limited push along the held heading (section 5.1);
+//! - [`spr`](mod@spr): `(SPR) = (align) ∥ (prim-push)`, equation (1), and align's rotation servo
+//!   [`track_face`] that runs in parallel with the push;
+//! - [`protocols::two_m_theta`](mod@protocols::two_m_theta): Protocol 2Mθ (Figures 2 and 12), with translate-left/right for a
+//!   synchro drive ([`shift`]).
+//!
+//! Not yet: push-track, spin, graze, steer, ASYNC-ONLINE and Pusher/Steerer.
 #![no_std]
 
 pub mod align;
 pub mod contact;
+pub mod prim_push;
+pub mod protocols;
 pub mod rng;
+pub mod spr;
 
 pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};
+pub use prim_push::{PushParams, prim_push};
+pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use rng::Rng;
+pub use spr::{spr, track_face};

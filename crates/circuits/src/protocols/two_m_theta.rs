@@ -1,0 +1,290 @@
+//! Protocol 2Mθ (section 5.1, Figures 2, 4 and 12): two robots push an object in a straight line
+//! without communicating. Both run the same program:
+//!
+//! ```scheme
+//! (define (2-M-theta)
+//!   (let ((initial-angle (measure-theta)))
+//!     (let repeat ()
+//!       (if (positive?
+//!            (push 'until
+//!                  (lambda (theta)
+//!                    (if (not (approx=? theta initial-angle))
+//!                        (sign (- theta initial-angle))
+//!                        #f))))
+//!           (translate-left)
+//!           (translate-right))
+//!       (repeat))))
+//! ```
+//!
+//! [`two_m_theta`] is that program: θ₀ ← [`measure_theta`]; repeat: [`prim_push`] until θ(t) is
+//! not approximately θ₀, the predicate's value (the sign of θ(t) − θ₀) being the push's result;
+//! then [`shift`] left if it is positive, else right.
+//!
+//! # What θ is, and its resolution
+//!
+//! θ is the bearing of the contact on the bumper ring ([`measure_theta`]): the direction of the
+//! face's inward normal seen from the robot's heading, positive when it lies to the robot's left
+//! (counter-clockwise). The robot pushes with its heading *held* (prim-push leaves the rotation
+//! axis stopped, and a shift turns by +90° and back by −90° on the same encoder, so it comes back
+//! to the same heading up to encoder noise): the heading is the fixed line of pushing, and θ(t) −
+//! θ₀ is how far the object has turned since the start, as Figure 4 draws it. A disc touches a
+//! flat face at one point, on the ray of the face normal; TOMMY's front pair (±15°) stays closed
+//! only while that ray is within atan(0.052) ≈ 2.98° of the heading, so on a 12-switch ring θ
+//! reads 0 until the face has turned by about 3°, then jumps to ±15° (one front switch alone).
+//! **The servo's resolution is therefore ~3° of object rotation**; `approx=?` is
+//! [`TwoMThetaParams::tolerance`] (5°: anything below half the 15° jump).
+//!
+//! # The sign convention, and why it straightens the object
+//!
+//! Push along +x with the robots' headings. If the object turns counter-clockwise, its face
+//! normal turns counter-clockwise with it: to the robots' left, θ(t) − θ₀ > 0. Two pushers that
+//! are both in contact and both pushing fix the object's rotation by their speeds (MECHANICS.md
+//! §4), so a steady turn means that one of them has reached its force limit (prim-push's
+//! `'torque`) and the other is winning: the object turns counter-clockwise about the stalled
+//! pusher when the pushing force lies to the *right* of the centre of friction, i.e. the centre
+//! of friction has moved left of what the pair can hold. The cure is the two-finger strategy's
+//! ("if τ < 0 move the fingers to the right; else, move the fingers to the left"): both robots
+//! move **left**, towards the centre of friction, so the positive sign means translate-left, as
+//! Figure 12 says; clockwise (negative) means translate-right. Both robots see the same sign,
+//! because the face turns the same for both, so they shift the same way without talking.
+//!
+//! Because the heading is held, a shift does not make θ read θ₀ again: the robot comes back
+//! to the face with its original heading, and while the object is still turned by more than
+//! ~3° the same departure is still there. Read literally, "push until θ(t) ≠ θ₀" would then end
+//! every push at its first tick and the robots would walk off the face. So a departure that was
+//! already there when the push began does not end it (unless the push has gone
+//! [`grace`](TwoMThetaParams::grace) mm, by default never): only a *fresh* departure does, one
+//! after θ has read θ₀ again during the push. The sequence is therefore: the object turns by
+//! ~3°, both robots step toward the centre of friction, the pair now straddles it (both forces
+//! within the limit) and the object stops turning, at the heading it had reached; if a later
+//! push turns it back through θ₀ and ~3° beyond, the robots step the other way. The object's
+//! line of travel is the held headings', +x, and its heading stays within the resolution plus
+//! what it turns while the robots react (in the experiment, up to ~6°).
+//!
+//! Measured limits (tests/two_m_theta.rs): if one step does not bring the centre of friction
+//! inside the pair's window, the object keeps turning and, with the default infinite grace, the
+//! push never ends (the box turns away). A finite grace makes the robots step again on a
+//! persisting departure, but in the experiment that made them hunt across the window and did
+//! worse overall (seeds 0–19: grace 40 mm: 13/20 runs succeeded, 200 mm: 9/20, 400 mm: 10/20,
+//! never: 16/20).
+//! The robots also read the departure at slightly different object angles (their held headings
+//! differ by their start and encoder errors), so sometimes only one of them steps.
+//!
+//! # translate-left/right on a synchro drive
+//!
+//! TOMMY translates only along its heading, so a sideways step along the face is [`shift`]:
+//! back off by [`back_off`](TwoMThetaParams::back_off) (so the step does not drag along the face),
+//! rotate 90° toward the side, translate [`step`](TwoMThetaParams::step), rotate back by 90°,
+//! then [`approach`] (forward until a switch closes, then press by the bumper travel). It does
+//! *not* re-align: aligning would turn the robot's heading onto the turned face and throw away the
+//! reference that θ₀ was measured against (that is SPR, which has no reference).
+//!
+//! The step: the pair can hold the object straight while its centre of friction lies within
+//! `w = d (F/f − ½)` of the pair's midpoint (d: the robots' spacing, F: each robot's force limit,
+//! f = μ m g: the object's floor friction; moment balance of two forces on one face). One step
+//! moves the midpoint by the step, so a step below `2w` cannot jump over that window. The
+//! default 100 mm fits the experiment's box (d = 600 mm, F = 70 N, f = 98 N: w ≈ 130 mm); the
+//! robots know none of these numbers, so it is a parameter. (In the experiment SPR starts to fail
+//! at |cof| ≈ 122 mm, so the effective window is a little narrower than the formula's.)
+//!
+//! # Impediments
+//!
+//! When one robot is away shifting, the other cannot translate the object alone (at the
+//! experiment's force limit); its push stalls, which is an impediment, and the protocol pushes
+//! again (the object is quasi-static and the partner will be back). A lone off-centre pusher can
+//! still *turn* the object with less than f, so the object may turn a little while one robot is
+//! away; nothing in the protocol prevents that.
+//!
+//! [`measure_theta`]: crate::contact::measure_theta
+//! [`prim_push`]: crate::prim_push::prim_push
+//! [`approach`]: crate::align::approach
+
+use core::convert::Infallible;
+
+use mobot_core::bus::{Bus, Direction};
+use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
+
+use crate::align::{AlignParams, approach};
+use crate::contact::{BumperLayout, measure_theta};
+use crate::prim_push::{PushParams, prim_push};
+
+/// Which way a robot steps along the face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shift {
+    /// To the robot's left (counter-clockwise of its heading).
+    Left,
+    /// To its right.
+    Right,
+}
+
+/// The settings of Protocol 2Mθ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TwoMThetaParams {
+    /// The push.
+    pub push: PushParams,
+    /// `approx=?`: θ(t) counts as θ₀ within this many degrees.
+    pub tolerance: f32,
+    /// How many consecutive ticks θ(t) must differ from θ₀ before the push ends (contact
+    /// transients: while a robot presses onto the face one switch closes before the other).
+    pub settle: u32,
+    /// How far a push goes on while θ(t) still differs from θ₀ the same way as when it began
+    /// (the departure that caused the last shift) before that departure ends it, mm. Default
+    /// `f32::INFINITY`: only a fresh departure ends a push (see the module docs for why, and for
+    /// what finite values did in the experiment).
+    pub grace: f32,
+    /// How far a shift backs off the face before turning, mm.
+    pub back_off: f32,
+    /// How far a shift steps along the face, mm.
+    pub step: f32,
+    /// Turning speed of a shift, °/s.
+    pub turn_vel: f32,
+    /// Turning acceleration of a shift, °/s².
+    pub turn_accel: f32,
+    /// Speed of a shift's back-off and step, mm/s.
+    pub move_vel: f32,
+    /// The approach back onto the face (its speed, press and reach).
+    pub approach: AlignParams,
+}
+
+impl Default for TwoMThetaParams {
+    fn default() -> Self {
+        TwoMThetaParams {
+            push: PushParams::default(),
+            tolerance: 5.0,
+            settle: 3,
+            grace: f32::INFINITY,
+            back_off: 40.0,
+            step: 100.0,
+            turn_vel: 90.0,
+            turn_accel: 180.0,
+            move_vel: 200.0,
+            approach: AlignParams {
+                reach: 300.0,
+                ..AlignParams::default()
+            },
+        }
+    }
+}
+
+/// translate-left / translate-right for a robot that translates only along its heading: back
+/// off, turn 90° toward `side`, step, turn back, and approach the face again with the original
+/// heading (no re-align). Returns whether the approach touched the face.
+pub async fn shift<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    side: Shift,
+) -> Result<bool, MotionError<B::Error>> {
+    let turn = match side {
+        Shift::Left => 90.0,
+        Shift::Right => -90.0,
+    };
+    r.tolerate_impediments(
+        r.translate()
+            .by(p.back_off)
+            .dir(Direction::Reverse)
+            .vel(p.move_vel),
+    )
+    .await?;
+    r.tolerate_impediments(r.rotate().by(turn).vel(p.turn_vel).accel(p.turn_accel))
+        .await?;
+    r.tolerate_impediments(r.translate().by(p.step).vel(p.move_vel))
+        .await?;
+    r.tolerate_impediments(r.rotate().by(-turn).vel(p.turn_vel).accel(p.turn_accel))
+        .await?;
+    approach(r, &p.approach).await
+}
+
+/// The push's `'until` predicate: Figure 12's `(if (not (approx=? theta initial-angle)) (sign
+/// (- theta initial-angle)) #f)`, with the two refinements described in the module docs (a
+/// departure must last [`settle`](TwoMThetaParams::settle) ticks, and one carried over from
+/// before the push is given [`grace`](TwoMThetaParams::grace) mm to correct itself).
+#[derive(Clone, Copy, Debug)]
+pub struct Departure {
+    layout: BumperLayout,
+    theta0: f32,
+    tolerance: f32,
+    grace: f32,
+    settle: u32,
+    carried: i8,
+    run: u32,
+}
+
+impl Departure {
+    /// The predicate of one push against `theta0`, the bumpers reading `start` when it begins.
+    pub fn new(layout: BumperLayout, theta0: f32, p: &TwoMThetaParams, start: Option<f32>) -> Self {
+        let mut d = Departure {
+            layout,
+            theta0,
+            tolerance: p.tolerance,
+            grace: p.grace,
+            settle: p.settle.max(1),
+            carried: 0,
+            run: 0,
+        };
+        d.carried = start.map_or(0, |t| d.sign(t));
+        d
+    }
+
+    /// The sign of θ − θ₀: 0 when `approx=?`.
+    fn sign(&self, theta: f32) -> i8 {
+        let change = theta - self.theta0;
+        if libm::fabsf(change) <= self.tolerance {
+            0
+        } else if change > 0.0 {
+            1
+        } else {
+            -1
+        }
+    }
+
+    /// `Some(sign of θ(t) − θ₀)` to end the push, `None` to go on.
+    pub fn check(&mut self, s: &MotionStatus) -> Option<i8> {
+        let Some(theta) = self.layout.contact_bearing(s.bumpers) else {
+            self.run = 0;
+            return None;
+        };
+        let sign = self.sign(theta.0);
+        if sign == 0 {
+            // Back to θ₀: any later departure is a fresh one.
+            self.carried = 0;
+            self.run = 0;
+            return None;
+        }
+        if sign == self.carried && libm::fabsf(s.distance) < self.grace {
+            self.run = 0;
+            return None;
+        }
+        self.run += 1;
+        (self.run >= self.settle).then_some(sign)
+    }
+}
+
+/// Protocol 2Mθ (Figure 12), for ever. `on_shift` is told of every translate-left/right (for
+/// logs and experiments; pass `|_| {}`). Returns only on a bus or argument error.
+pub async fn two_m_theta<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    mut on_shift: impl FnMut(Shift),
+) -> Result<Infallible, MotionError<B::Error>> {
+    let layout = BumperLayout::of_robot(r);
+    // Figure 12 starts in contact; a robot that is not yet touching presses onto the face first.
+    if measure_theta(r)?.is_none() {
+        approach(r, &p.approach).await?;
+    }
+    // θ₀ ← (measure-theta). Without contact, the face is taken to be square ahead.
+    let theta0 = measure_theta(r)?.map_or(0.0, |d| d.0);
+    loop {
+        let start = measure_theta(r)?.map(|d| d.0);
+        let mut departure = Departure::new(layout, theta0, p, start);
+        let pushed = prim_push(r, &p.push, |s: &MotionStatus| departure.check(s)).await?;
+        let side = match pushed {
+            Outcome::Until(sign) if sign > 0 => Shift::Left,
+            Outcome::Until(_) => Shift::Right,
+            // Stalled at the force limit (the partner is away, or the pair is not enough yet):
+            // the object has not moved, so push again.
+            _ => continue,
+        };
+        on_shift(side);
+        shift(r, p, side).await?;
+    }
+}
