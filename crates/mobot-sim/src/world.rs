@@ -212,6 +212,20 @@ pub struct World {
     /// `bumper_period`: the runner sets it to its control period so the core always reads them
     /// fresh.
     bumper_steps: Option<u64>,
+    /// Whether the state was changed from outside since the last step (so the pre-step
+    /// blow-up check has something to look at).
+    dirty: bool,
+}
+
+/// `atan2(s, c)` for the small turn of one step: below a milliradian `t − t³/3` with
+/// `t = s/c` (the next term, t⁵/5, is under 2e-16 rad), else libm's atan2.
+fn small_angle(s: f64, c: f64) -> f64 {
+    let t = s / c;
+    if c > 0.0 && t.abs() < 1e-3 {
+        t - t * t * t / 3.0
+    } else {
+        libm::atan2(s, c)
+    }
 }
 
 impl std::fmt::Debug for World {
@@ -301,6 +315,7 @@ impl World {
             time: 0.0,
             poisoned: None,
             bumper_steps: None,
+            dirty: true,
         };
         w.set_physics_hz(w.config.physics_hz)?;
         Ok(w)
@@ -427,6 +442,7 @@ impl World {
         spec: &ObjectSpec,
         pose: Pose,
     ) -> Result<BodyId, SimError> {
+        self.dirty = true;
         self.check_name(name)?;
         spec.shape.validate().map_err(|r| invalid("shape", r))?;
         let mass = finite_pos("mass", spec.mass)?;
@@ -497,6 +513,7 @@ impl World {
 
     /// Adds a fixed wall.
     pub fn add_wall(&mut self, name: &str, spec: &WallSpec) -> Result<BodyId, SimError> {
+        self.dirty = true;
         self.check_name(name)?;
         let a = finite2("start", spec.start)?;
         let b = finite2("end", spec.end)?;
@@ -531,6 +548,7 @@ impl World {
         spec: &PusherSpec,
         position: [f64; 2],
     ) -> Result<BodyId, SimError> {
+        self.dirty = true;
         self.check_name(name)?;
         let r = finite_pos("radius", spec.radius)?;
         let mu = finite_nonneg("friction", spec.friction)?;
@@ -562,6 +580,7 @@ impl World {
         spec: &RobotSpec,
         pose: Pose,
     ) -> Result<(BodyId, SimBus), SimError> {
+        self.dirty = true;
         self.check_name(name)?;
         spec.validate().map_err(|r| invalid("robot spec", r))?;
         check_pose(pose)?;
@@ -712,6 +731,7 @@ impl World {
 
     /// Commands a pusher's velocity (m/s, world frame); it keeps it until told otherwise.
     pub fn set_pusher_velocity(&mut self, id: BodyId, v: [f64; 2]) -> Result<(), SimError> {
+        self.dirty = true;
         let b = self.body(id)?;
         if b.kind != BodyKind::Pusher {
             return Err(SimError::WrongKind {
@@ -766,6 +786,7 @@ impl World {
     /// Sets a body's velocity (reference point, world frame). Not validated: a non-finite or absurd
     /// value is caught by the next [`World::step`] as a blow-up, like any other corrupt state.
     pub fn set_velocity(&mut self, id: BodyId, v: Twist) -> Result<(), SimError> {
+        self.dirty = true;
         let b = self.body(id)?;
         let rb = &self.physics.bodies[b.handle];
         let d = self.com_offset_world(b, rb);
@@ -779,6 +800,7 @@ impl World {
 
     /// Teleports a body (pose of its reference point). Its held friction impulses are forgotten.
     pub fn set_pose(&mut self, id: BodyId, pose: Pose) -> Result<(), SimError> {
+        self.dirty = true;
         check_pose(pose)?;
         let b = self.body(id)?;
         let h = b.handle;
@@ -815,6 +837,7 @@ impl World {
         force: [f64; 2],
         torque: f64,
     ) -> Result<(), SimError> {
+        self.dirty = true;
         let b = self.body_mut(id)?;
         if !matches!(b.kind, BodyKind::Object | BodyKind::Robot) {
             return Err(SimError::WrongKind {
@@ -837,6 +860,7 @@ impl World {
 
     /// Changes an object's nominal centre-of-friction offset (metres from its footprint centroid).
     pub fn set_cof_offset(&mut self, id: BodyId, offset: [f64; 2]) -> Result<(), SimError> {
+        self.dirty = true;
         let b = self.body_mut(id)?;
         let f = b.friction.as_mut().ok_or(SimError::WrongKind {
             body: id,
@@ -992,10 +1016,11 @@ impl World {
                     quantity: "external force",
                 });
             }
-            let speed = libm::hypot(v.x as f64, v.y as f64);
-            if speed > self.config.max_speed {
+            // Squared: the check runs twice a step for every body, and hypot is costly.
+            let (vx, vy) = (v.x as f64, v.y as f64);
+            if vx * vx + vy * vy > self.config.max_speed * self.config.max_speed {
                 return fail(BlowUpCause::RunawaySpeed {
-                    speed,
+                    speed: libm::hypot(vx, vy),
                     limit: self.config.max_speed,
                 });
             }
@@ -1028,9 +1053,13 @@ impl World {
         if let Some(b) = &self.poisoned {
             return Err(SimError::BlowUp(b.clone()));
         }
-        if let Some(b) = self.check_state(true) {
-            self.poisoned = Some(b.clone());
-            return Err(SimError::BlowUp(b));
+        // What the last step left was checked after it; only outside changes need a look.
+        if self.dirty {
+            if let Some(b) = self.check_state(true) {
+                self.poisoned = Some(b.clone());
+                return Err(SimError::BlowUp(b));
+            }
+            self.dirty = false;
         }
         let dt = self.dt;
         let g = self.config.gravity;
@@ -1125,7 +1154,7 @@ impl World {
             let now = [r.cos() as f64, r.sin() as f64];
             let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
             // Relative rotation since the last step, always small, so atan2 is unambiguous.
-            b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
+            b.turned += small_angle(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
             b.last_rot = now;
         }
         self.sense_robots_from(0, self.bodies.len(), false);
