@@ -2,6 +2,8 @@
 //! the control loop will step it (10 physics steps of 1 ms, then one poll of the program). Every
 //! expected figure is computed from the spec and textbook kinematics, never pasted.
 
+mod common;
+
 use core::future::Future;
 use core::pin::{Pin, pin};
 use core::task::{Context, Poll, Waker};
@@ -139,16 +141,7 @@ fn driving_into_a_wall_stalls_and_raises_an_impediment() {
     let mut w = world();
     let spec = RobotSpec::tommy().noiseless();
     // Wall face at x = 0.45.
-    w.add_wall(
-        "wall",
-        &WallSpec {
-            start: [0.5, -1.0],
-            end: [0.5, 1.0],
-            thickness: 0.1,
-            friction: 0.5,
-        },
-    )
-    .unwrap();
+    w.add_wall("wall", &common::wall_across_x(0.5)).unwrap();
     let (id, bus) = w.add_robot("tommy", &spec, Pose::default()).unwrap();
     let probe = bus.clone();
     let robot = Robot::new(bus);
@@ -388,16 +381,7 @@ fn compliant_translation_rolls_along_the_heading_only() {
 fn bumpers_against_wall(theta: f64) -> u32 {
     let mut w = world();
     let spec = RobotSpec::tommy();
-    w.add_wall(
-        "wall",
-        &WallSpec {
-            start: [0.5, -1.0],
-            end: [0.5, 1.0],
-            thickness: 0.1,
-            friction: 0.5,
-        },
-    )
-    .unwrap();
+    w.add_wall("wall", &common::wall_across_x(0.5)).unwrap();
     let (_, mut bus) = w
         .add_robot(
             "tommy",
@@ -471,16 +455,7 @@ fn a_robot_pressed_into_a_wall_reads_its_angle() {
     for (deg, both_expected) in [(1.5f64, true), (5.0, false)] {
         let mut w = world();
         let spec = RobotSpec::tommy().noiseless();
-        w.add_wall(
-            "wall",
-            &WallSpec {
-                start: [0.5, -1.0],
-                end: [0.5, 1.0],
-                thickness: 0.1,
-                friction: 0.5,
-            },
-        )
-        .unwrap();
+        w.add_wall("wall", &common::wall_across_x(0.5)).unwrap();
         let (id, bus) = w
             .add_robot(
                 "tommy",
@@ -713,16 +688,7 @@ fn camel_against_wall(theta: f64) -> u32 {
     let Chassis::Rectangle { length, width } = spec.chassis else {
         unreachable!()
     };
-    w.add_wall(
-        "wall",
-        &WallSpec {
-            start: [0.5, -1.0],
-            end: [0.5, 1.0],
-            thickness: 0.1,
-            friction: 0.5,
-        },
-    )
-    .unwrap();
+    w.add_wall("wall", &common::wall_across_x(0.5)).unwrap();
     let reach = length / 2.0 * theta.cos() + width / 2.0 * theta.sin().abs();
     let (_, mut bus) = w
         .add_robot(

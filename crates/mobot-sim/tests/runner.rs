@@ -1,6 +1,8 @@
 //! The lockstep runner: robots' cores ticked at the control rate in a fixed order, commands taking
 //! effect from the next physics step, bit-identical runs, and the events only an observer sees.
 
+mod common;
+
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -8,7 +10,7 @@ use mobot_core::events::Event;
 use mobot_core::{MotionError, Outcome};
 use mobot_sim::runner::{RobotId, Runner};
 use mobot_sim::{
-    COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, WallSpec, World, WorldConfig,
+    COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig,
 };
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
@@ -173,15 +175,7 @@ fn event_names(run: &Runner, robot: RobotId) -> Vec<&'static str> {
 fn driving_into_a_wall_is_a_contact_change_an_impediment_and_a_collision() {
     let mut run = runner();
     run.world_mut()
-        .add_wall(
-            "wall",
-            &WallSpec {
-                start: [0.5, -1.0],
-                end: [0.5, 1.0],
-                thickness: 0.1,
-                friction: 0.5,
-            },
-        )
+        .add_wall("wall", &common::wall_across_x(0.5))
         .unwrap();
     let id = run
         .add_robot("r", &RobotSpec::tommy().noiseless(), Pose::default())
@@ -223,15 +217,7 @@ fn an_impediment_long_after_contact_is_not_a_collision() {
     // but its own contacts did not change, so this impediment is no collision.
     let mut run = runner();
     run.world_mut()
-        .add_wall(
-            "wall",
-            &WallSpec {
-                start: [1.5, -1.0],
-                end: [1.5, 1.0],
-                thickness: 0.1,
-                friction: 0.5,
-            },
-        )
+        .add_wall("wall", &common::wall_across_x(1.5))
         .unwrap();
     run.world_mut()
         .add_object(
@@ -274,15 +260,7 @@ fn bumpers_are_sampled_on_the_last_step_of_each_control_period() {
     // (a 10 ms clock would sample on 30 and 40 too).
     let mut run = Runner::new(World::new(WorldConfig::default()).unwrap(), 40.0).unwrap();
     run.world_mut()
-        .add_wall(
-            "wall",
-            &WallSpec {
-                start: [0.5, -1.0],
-                end: [0.5, 1.0],
-                thickness: 0.1,
-                friction: 0.5,
-            },
-        )
+        .add_wall("wall", &common::wall_across_x(0.5))
         .unwrap();
     let id = run
         .add_robot(

@@ -319,3 +319,13 @@ pub fn run_to_end<F: std::future::Future>(
         w.step_n(10).unwrap();
     }
 }
+
+/// A 100 mm thick wall along the line x = `x`, 2 m long, centred on y = 0.
+pub fn wall_across_x(x: f64) -> mobot_sim::WallSpec {
+    mobot_sim::WallSpec {
+        start: [x, -1.0],
+        end: [x, 1.0],
+        thickness: 0.1,
+        friction: 0.5,
+    }
+}
