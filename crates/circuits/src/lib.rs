@@ -16,13 +16,17 @@
 //! - [`protocols::two_m_theta`](mod@protocols::two_m_theta): Protocol 2Mθ (Figures 2 and 12), with translate-left/right for a
 //!   synchro drive ([`shift`]).
 //!
-//! Not yet: push-track, spin, graze, steer, ASYNC-ONLINE and Pusher/Steerer.
+//! - [`push_track`](mod@push_track): `(push-track)` = `(align)` ; `(prim-push)` at an angle to the face,
+//!   sliding along it until contact break or impediment (section 5.2).
+//!
+//! Not yet: spin, graze, steer, ASYNC-ONLINE and Pusher/Steerer.
 #![no_std]
 
 pub mod align;
 pub mod contact;
 pub mod prim_push;
 pub mod protocols;
+pub mod push_track;
 pub mod rng;
 pub mod spr;
 
@@ -30,5 +34,6 @@ pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};
 pub use prim_push::{PushParams, prim_push};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
+pub use push_track::{PushTrackParams, Slide, Tracked, push_track};
 pub use rng::Rng;
 pub use spr::{spr, track_face};
