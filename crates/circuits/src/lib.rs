@@ -19,7 +19,9 @@
 //! - [`push_track`](mod@push_track): `(push-track)` = `(align)` ; `(prim-push)` at an angle to the face,
 //!   sliding along it until contact break or impediment (section 5.2).
 //!
-//! Not yet: spin, graze, steer, ASYNC-ONLINE and Pusher/Steerer.
+//! - [`spin`](mod@spin): `(spin)`, turning around the end of a face to reacquire contact (Figure 6b).
+//!
+//! Not yet: graze, steer, ASYNC-ONLINE and Pusher/Steerer.
 #![no_std]
 
 pub mod align;
@@ -28,6 +30,7 @@ pub mod prim_push;
 pub mod protocols;
 pub mod push_track;
 pub mod rng;
+pub mod spin;
 pub mod spr;
 
 pub use align::{AlignParams, Aligned, align, approach};
@@ -36,4 +39,5 @@ pub use prim_push::{PushParams, prim_push};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use push_track::{PushTrackParams, Slide, Tracked, push_track};
 pub use rng::Rng;
+pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};

@@ -1,0 +1,89 @@
+//! Spin (Figure 6b) in the loop of Figure 6a: push-track until the end of the face, spin around
+//! the corner onto the next face, push-track again. What is asserted: every spin after a contact
+//! break reacquires contact. What is printed: how far the box turned. (Measured 2026-12-12 over
+//! seeds 0-4 in 150 s: −211°, +86°, −223°, +93°, −222°; in the two runs that turned it the
+//! other way, the spin put the robot on the short face near its right end, where sliding left
+//! pushes the box along and turns it counter-clockwise first. Turning one way for ever is
+//! ASYNC-ONLINE's job, with graze, and is not claimed here.)
+
+use std::cell::Cell;
+use std::rc::Rc;
+
+use mobot_circuits::{PushTrackParams, Rng, Slide, SpinParams, Tracked, push_track, spin};
+use mobot_sim::runner::Runner;
+use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
+
+const R: f64 = ROBOT_DIAMETER / 2.0;
+
+/// Returns the box's rotation (degrees) after `seconds`, and how many spins reacquired contact
+/// and how many did not.
+fn reorient(seed: u64, seconds: f64) -> (f64, u32, u32) {
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let boxed = run
+        .world_mut()
+        .add_object(
+            "box",
+            &ObjectSpec::new(
+                Shape::Box {
+                    width: 0.6,
+                    depth: 1.2,
+                },
+                20.0,
+            ),
+            Pose::default(),
+        )
+        .unwrap();
+    let mut pick = Rng::new(seed ^ 0x5917);
+    let y = pick.uniform(-0.3, 0.3) as f64;
+    let id = run
+        .add_robot(
+            "tommy",
+            &RobotSpec::tommy(),
+            Pose {
+                x: -0.3 - R - 0.002,
+                y,
+                theta: 0.0,
+            },
+        )
+        .unwrap();
+    let (ok, missed) = (Rc::new(Cell::new(0u32)), Rc::new(Cell::new(0u32)));
+    let (o, m) = (ok.clone(), missed.clone());
+    run.spawn(id, move |r| async move {
+        let mut rng = Rng::new(seed);
+        let (track, around) = (PushTrackParams::default(), SpinParams::default());
+        loop {
+            if push_track(&r, &track, &mut rng).await? == Tracked::ContactBreak {
+                if spin(&r, Slide::Left, &around).await? {
+                    o.set(o.get() + 1);
+                } else {
+                    m.set(m.get() + 1);
+                    return Ok::<(), mobot_core::MotionError<core::convert::Infallible>>(());
+                }
+            }
+        }
+    })
+    .unwrap();
+    run.run_for(seconds).unwrap();
+    (
+        run.world().turned(boxed).unwrap().to_degrees(),
+        ok.get(),
+        missed.get(),
+    )
+}
+
+#[test]
+fn after_every_contact_break_spin_reacquires_contact() {
+    for seed in 0..5 {
+        let (turned, ok, missed) = reorient(seed, 150.0);
+        println!(
+            "seed {seed}: box turned {turned:+.0}° in 150 s, {ok} spins reacquired contact, {missed} did not"
+        );
+        assert_eq!(missed, 0, "seed {seed}: a spin found no face");
+        assert!(ok >= 2, "seed {seed}: only {ok} spins in 150 s");
+    }
+}
