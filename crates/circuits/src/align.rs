@@ -38,6 +38,12 @@ pub struct AlignParams {
     pub reacquire_turn: f32,
     /// Longest approach before giving up on finding a face, mm.
     pub reach: f32,
+    /// Once both front switches close, sweep on to where they open again and come back half
+    /// way: the heading ends in the middle of the both-closed window (±3° wide on TOMMY)
+    /// instead of at the edge it entered by.
+    pub centre: bool,
+    /// Rotation speed of that sweep, °/s (slow, so stopping overshoots by a fraction of a degree).
+    pub centre_vel: f32,
 }
 
 impl Default for AlignParams {
@@ -51,6 +57,8 @@ impl Default for AlignParams {
             back_off: 60.0,
             reacquire_turn: 30.0,
             reach: 1500.0,
+            centre: true,
+            centre_vel: 5.0,
         }
     }
 }
@@ -128,6 +136,8 @@ pub async fn align<B: Bus>(
                 rotations += 1;
                 if out != Outcome::Until(true) {
                     failed += 1;
+                } else if p.centre {
+                    centre(r, &layout, bearing.signum(), p).await?;
                 }
                 if !layout.front_pair_pressed(r.read_bumpers()?) {
                     // Lost the face while turning, or did not close the pair: press on again.
@@ -145,6 +155,29 @@ pub async fn align<B: Bus>(
             failed = 0;
         }
     }
+}
+
+/// Having entered the both-closed window turning `sign`-wards, sweep on slowly until the pair
+/// opens, then turn back half the width swept.
+async fn centre<B: Bus>(
+    r: &Robot<B>,
+    layout: &BumperLayout,
+    sign: f32,
+    p: &AlignParams,
+) -> Result<(), MotionError<B::Error>> {
+    let sweep = r
+        .tolerate_impediments(
+            r.rotate()
+                .by(sign * 30.0)
+                .vel(p.centre_vel)
+                .until(|s| (!layout.front_pair_pressed(s.bumpers)).then_some(s.distance)),
+        )
+        .await?;
+    if let Outcome::Until(width) = sweep {
+        r.tolerate_impediments(r.rotate().by(-width / 2.0).vel(p.centre_vel))
+            .await?;
+    }
+    Ok(())
 }
 
 /// Figure 8's random repositioning: back off, turn by a random angle, and approach again.

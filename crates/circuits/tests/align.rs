@@ -108,4 +108,11 @@ fn align_squares_up_within_the_bumper_bound_in_95_percent_of_approaches() {
         reacquired
     );
     assert!(ok * 100 >= 95 * runs.len(), "{ok}/{} aligned", runs.len());
+    // Centred in the both-closed window rather than at its edge: far inside the bound on average.
+    let mean = runs.iter().map(|r| r.final_theta.abs()).sum::<f64>() / runs.len() as f64;
+    println!("mean |final θ| {mean:.2}°");
+    assert!(
+        mean < bound / 3.0,
+        "mean |θ| {mean:.2}° is not centred in ±{bound:.2}°"
+    );
 }
