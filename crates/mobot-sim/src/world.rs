@@ -489,16 +489,8 @@ impl World {
         for piece in spec.shape.convex_pieces() {
             let pts: Vec<RVec> = piece.iter().map(|p| v32(*p)).collect();
             let c = ColliderBuilder::convex_hull(&pts)
-                .ok_or_else(|| invalid("shape", "degenerate convex piece"))?
-                .density(0.0)
-                .friction(mu_c as f32)
-                .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0)
-                .restitution_combine_rule(CoefficientCombineRule::Min)
-                .build();
-            self.physics
-                .colliders
-                .insert_with_parent(c, handle, &mut self.physics.bodies);
+                .ok_or_else(|| invalid("shape", "degenerate convex piece"))?;
+            self.attach(handle, c, mu_c);
         }
         Ok(self.push_body(
             name,
@@ -529,7 +521,20 @@ impl World {
             .pose(RPose::new(v32(mid), angle as f32))
             .build();
         let handle = self.physics.bodies.insert(rb);
-        let c = ColliderBuilder::cuboid((len / 2.0) as f32, (t / 2.0) as f32)
+        self.attach(
+            handle,
+            ColliderBuilder::cuboid((len / 2.0) as f32, (t / 2.0) as f32),
+            mu,
+        );
+        Ok(self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]))
+    }
+
+    /// Gives body `handle` a collider with surface friction `mu` under the world's one contact
+    /// rule (crate docs): μ of a contact is the smaller of its two surfaces' (`Min`), no bounce.
+    /// Density 0: a body's mass properties are set on the body itself.
+    fn attach(&mut self, handle: RigidBodyHandle, collider: ColliderBuilder, mu: f64) {
+        let c = collider
+            .density(0.0)
             .friction(mu as f32)
             .friction_combine_rule(CoefficientCombineRule::Min)
             .restitution(0.0)
@@ -538,7 +543,6 @@ impl World {
         self.physics
             .colliders
             .insert_with_parent(c, handle, &mut self.physics.bodies);
-        Ok(self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]))
     }
 
     /// Adds a pusher probe at `position`, at rest.
@@ -559,21 +563,13 @@ impl World {
             .can_sleep(false)
             .build();
         let handle = self.physics.bodies.insert(rb);
-        let c = ColliderBuilder::ball(r as f32)
-            .friction(mu as f32)
-            .friction_combine_rule(CoefficientCombineRule::Min)
-            .restitution(0.0)
-            .restitution_combine_rule(CoefficientCombineRule::Min)
-            .build();
-        self.physics
-            .colliders
-            .insert_with_parent(c, handle, &mut self.physics.bodies);
+        self.attach(handle, ColliderBuilder::ball(r as f32), mu);
         Ok(self.push_body(name, BodyKind::Pusher, handle, None, 0.0, 0.0, [0.0; 2]))
     }
 
     /// Adds a robot at `pose` (centre and heading) and returns its body and a [`SimBus`] handle
     /// on its modules (clone it for more handles). Its noise streams derive from the world's
-    /// seed and the body's index.
+    /// seed and the robot's place among the robots.
     pub fn add_robot(
         &mut self,
         name: &str,
@@ -600,16 +596,7 @@ impl World {
                 ColliderBuilder::cuboid((length / 2.0) as f32, (width / 2.0) as f32)
             }
         };
-        let c = c
-            .density(0.0)
-            .friction(spec.surface_friction as f32)
-            .friction_combine_rule(CoefficientCombineRule::Min)
-            .restitution(0.0)
-            .restitution_combine_rule(CoefficientCombineRule::Min)
-            .build();
-        self.physics
-            .colliders
-            .insert_with_parent(c, handle, &mut self.physics.bodies);
+        self.attach(handle, c, spec.surface_friction);
         // Noise streams follow the robot's place among the robots, so adding an object or a wall
         // does not change any robot's noise.
         let robot_index = self.bodies.iter().filter(|b| b.robot.is_some()).count();
