@@ -2,14 +2,10 @@
 //! up to ±60° off its normal and squares up; the final heading is within the bumper ring's bound
 //! atan(δ/w) (the "accurate to within three degrees" of [JR93]) in at least 95 % of runs.
 
+mod common;
+
 use mobot_circuits::{AlignParams, Aligned, Rng, align};
-use mobot_sim::runner::Runner;
-use mobot_sim::{
-    ObjectSpec, Pose, RING_SWITCHES, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig,
-    ring_align_angle,
-};
-use std::cell::Cell;
-use std::rc::Rc;
+use mobot_sim::{Pose, RING_SWITCHES, ROBOT_DIAMETER, RobotSpec, ring_align_angle};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 
@@ -25,51 +21,26 @@ fn approach_and_align(seed: u64) -> Run {
     let mut pick = Rng::new(seed ^ 0xA11E);
     let theta0 = pick.uniform(-60.0, 60.0) as f64;
     let offset = pick.uniform(-0.3, 0.3) as f64;
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
     // 200 kg: 981 N of floor friction, far beyond TOMMY's 180 N, so the face stays put.
-    let face = run
-        .world_mut()
-        .add_object(
-            "box",
-            &ObjectSpec::new(
-                Shape::Box {
-                    width: 0.6,
-                    depth: 1.5,
-                },
-                200.0,
-            ),
-            Pose {
-                x: 0.8,
-                y: 0.0,
-                theta: 0.0,
-            },
-        )
-        .unwrap();
-    let id = run
-        .add_robot(
-            "tommy",
-            &RobotSpec::tommy(),
-            Pose {
-                x: 0.5 - 0.3 - R,
-                y: offset,
-                theta: theta0.to_radians(),
-            },
-        )
-        .unwrap();
-    let outcome = Rc::new(Cell::new(None));
-    let out = outcome.clone();
-    run.spawn(id, move |r| async move {
+    let (mut run, face, id) = common::box_and_tommy(
+        seed,
+        [0.6, 1.5],
+        200.0,
+        Pose {
+            x: 0.8,
+            y: 0.0,
+            theta: 0.0,
+        },
+        Pose {
+            x: 0.5 - 0.3 - R,
+            y: offset,
+            theta: theta0.to_radians(),
+        },
+    );
+    let outcome = common::spawn_keeping(&mut run, id, move |r| async move {
         let mut rng = Rng::new(seed);
-        let a = align(&r, &AlignParams::default(), &mut rng).await?;
-        out.set(Some(a));
-        Ok::<(), mobot_core::MotionError<core::convert::Infallible>>(())
-    })
-    .unwrap();
+        align(&r, &AlignParams::default(), &mut rng).await
+    });
     run.run_for(60.0).unwrap();
     let body = run.body(id).unwrap();
     let heading = run.world().pose(body).unwrap().theta - run.world().pose(face).unwrap().theta;

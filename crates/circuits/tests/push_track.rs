@@ -3,12 +3,10 @@
 //! box clockwise as its lever arm grows, and stops on the contact break at the end. Against an
 //! object it cannot move, the same circuit ends in an impediment.
 
-use std::cell::Cell;
-use std::rc::Rc;
+mod common;
 
 use mobot_circuits::{PushTrackParams, Rng, Tracked, push_track};
-use mobot_sim::runner::Runner;
-use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
+use mobot_sim::{Pose, ROBOT_DIAMETER};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 /// The box: 600 mm deep (x), 1200 mm face (y), its rear face at x = −0.3 m.
@@ -27,47 +25,21 @@ struct Run {
 fn track(seed: u64, mass: f64) -> Run {
     let mut pick = Rng::new(seed ^ 0x7EAC);
     let start = pick.uniform(-0.3, 0.3) as f64;
-    let world = World::new(WorldConfig {
+    let (mut run, boxed, id) = common::box_and_tommy(
         seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let boxed = run
-        .world_mut()
-        .add_object(
-            "box",
-            &ObjectSpec::new(
-                Shape::Box {
-                    width: DEPTH,
-                    depth: FACE,
-                },
-                mass,
-            ),
-            Pose::default(),
-        )
-        .unwrap();
-    let id = run
-        .add_robot(
-            "tommy",
-            &RobotSpec::tommy(),
-            Pose {
-                x: -DEPTH / 2.0 - R - 0.002,
-                y: start,
-                theta: 0.0,
-            },
-        )
-        .unwrap();
-    let end = Rc::new(Cell::new(None));
-    let out = end.clone();
-    run.spawn(id, move |r| async move {
+        [DEPTH, FACE],
+        mass,
+        Pose::default(),
+        Pose {
+            x: -DEPTH / 2.0 - R - 0.002,
+            y: start,
+            theta: 0.0,
+        },
+    );
+    let end = common::spawn_keeping(&mut run, id, move |r| async move {
         let mut rng = Rng::new(seed);
-        out.set(Some(
-            push_track(&r, &PushTrackParams::default(), &mut rng).await?,
-        ));
-        Ok::<(), mobot_core::MotionError<core::convert::Infallible>>(())
-    })
-    .unwrap();
+        push_track(&r, &PushTrackParams::default(), &mut rng).await
+    });
     run.run_for(60.0).unwrap();
     let w = run.world();
     let (b, p) = (

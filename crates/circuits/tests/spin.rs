@@ -1,56 +1,37 @@
 //! Spin (Figure 6b) in the loop of Figure 6a: push-track until the end of the face, spin around
 //! the corner onto the next face, push-track again. What is asserted: every spin after a contact
 //! break reacquires contact. What is printed: how far the box turned. (Measured 2026-12-12 over
-//! seeds 0-4 in 150 s: −211°, +86°, −223°, +93°, −222°; in the two runs that turned it the
+//! seeds 0-4 in 150 s: −209°, +84°, −225°, +90°, −224° (with align centring); in the two runs that turned it the
 //! other way, the spin put the robot on the short face near its right end, where sliding left
 //! pushes the box along and turns it counter-clockwise first. Turning one way for ever is
 //! ASYNC-ONLINE's job, with graze, and is not claimed here.)
+
+mod common;
 
 use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{PushTrackParams, Rng, Slide, SpinParams, Tracked, push_track, spin};
-use mobot_sim::runner::Runner;
-use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
+use mobot_sim::{Pose, ROBOT_DIAMETER};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 
 /// Returns the box's rotation (degrees) after `seconds`, and how many spins reacquired contact
 /// and how many did not.
 fn reorient(seed: u64, seconds: f64) -> (f64, u32, u32) {
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let boxed = run
-        .world_mut()
-        .add_object(
-            "box",
-            &ObjectSpec::new(
-                Shape::Box {
-                    width: 0.6,
-                    depth: 1.2,
-                },
-                20.0,
-            ),
-            Pose::default(),
-        )
-        .unwrap();
     let mut pick = Rng::new(seed ^ 0x5917);
     let y = pick.uniform(-0.3, 0.3) as f64;
-    let id = run
-        .add_robot(
-            "tommy",
-            &RobotSpec::tommy(),
-            Pose {
-                x: -0.3 - R - 0.002,
-                y,
-                theta: 0.0,
-            },
-        )
-        .unwrap();
+    let (mut run, boxed, id) = common::box_and_tommy(
+        seed,
+        [0.6, 1.2],
+        20.0,
+        Pose::default(),
+        Pose {
+            x: -0.3 - R - 0.002,
+            y,
+            theta: 0.0,
+        },
+    );
     let (ok, missed) = (Rc::new(Cell::new(0u32)), Rc::new(Cell::new(0u32)));
     let (o, m) = (ok.clone(), missed.clone());
     run.spawn(id, move |r| async move {

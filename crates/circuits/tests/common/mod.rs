@@ -1,0 +1,58 @@
+//! The experiments' shared scene: a seeded world at the default rates with one box and one
+//! TOMMY, and a way to keep what the robot's program returned.
+#![allow(dead_code)]
+
+use std::cell::Cell;
+use std::future::Future;
+use std::rc::Rc;
+
+use mobot_core::{MotionError, Robot};
+use mobot_sim::runner::{RobotId, Runner};
+use mobot_sim::{BodyId, ObjectSpec, Pose, RobotSpec, Shape, SimBus, World, WorldConfig};
+
+/// A seeded runner (1 kHz physics, 100 Hz control) with a `width × depth` box of `mass` kg at
+/// `box_pose` and a TOMMY at `robot_pose`.
+pub fn box_and_tommy(
+    seed: u64,
+    [width, depth]: [f64; 2],
+    mass: f64,
+    box_pose: Pose,
+    robot_pose: Pose,
+) -> (Runner, BodyId, RobotId) {
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let boxed = run
+        .world_mut()
+        .add_object(
+            "box",
+            &ObjectSpec::new(Shape::Box { width, depth }, mass),
+            box_pose,
+        )
+        .unwrap();
+    let robot = run
+        .add_robot("tommy", &RobotSpec::tommy(), robot_pose)
+        .unwrap();
+    (run, boxed, robot)
+}
+
+/// Spawns `program` on `robot` and returns where its value lands once it ends.
+pub fn spawn_keeping<T, F, Fut>(run: &mut Runner, robot: RobotId, program: F) -> Rc<Cell<Option<T>>>
+where
+    T: Copy + 'static,
+    F: FnOnce(Rc<Robot<SimBus>>) -> Fut,
+    Fut: Future<Output = Result<T, MotionError<core::convert::Infallible>>> + 'static,
+{
+    let kept = Rc::new(Cell::new(None));
+    let slot = kept.clone();
+    let fut = program(run.core(robot).unwrap().clone());
+    run.spawn(robot, move |_| async move {
+        slot.set(Some(fut.await?));
+        Ok::<(), MotionError<core::convert::Infallible>>(())
+    })
+    .unwrap();
+    kept
+}
