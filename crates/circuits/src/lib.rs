@@ -26,12 +26,14 @@
 
 pub mod align;
 pub mod contact;
+pub mod graze;
 pub mod prim_push;
 pub mod protocols;
 pub mod push_track;
 pub mod rng;
 pub mod spin;
 pub mod spr;
+pub mod steer;
 
 pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};

@@ -1,6 +1,8 @@
 //! The report's protocols: whole programs, the same on every robot of the team, built from the
 //! circuits. So far: Protocol 2Mθ (section 5.1, Figures 2 and 12).
 
+pub mod async_online;
+pub mod pusher_steerer;
 pub mod two_m_theta;
 
 pub use two_m_theta::{Shift, TwoMThetaParams, shift, two_m_theta};

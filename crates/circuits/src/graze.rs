@@ -1,0 +1,1 @@
+//! `(graze)` (section 5.2): being written (issue 4).

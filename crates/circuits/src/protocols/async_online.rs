@@ -1,0 +1,1 @@
+//! Protocol ASYNC-ONLINE (section 5.2): being written (issue 4).

@@ -1,0 +1,1 @@
+//! Protocol Pusher/Steerer (section 5.3): being written (issue 4).

@@ -1,0 +1,1 @@
+//! `(steer)` (section 5.3): being written (issue 4).
