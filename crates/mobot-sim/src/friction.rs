@@ -334,6 +334,8 @@ pub struct FloorFriction {
     kinv: Vec<[f64; 3]>,
     /// Per-point impulses from the last slow-branch solve, body frame (warm start).
     warm: Vec<[f64; 2]>,
+    /// `warm` is all zeros (fast sliding clears it every step; skip rewriting it).
+    warm_zero: bool,
     drift: Option<(CofDrift, SeededStream, f64)>,
     /// Drifting part of the offset (relative to the nominal offset).
     drift_offset: [f64; 2],
@@ -373,6 +375,7 @@ impl FloorFriction {
             rel,
             kinv,
             warm: vec![[0.0; 2]; n],
+            warm_zero: true,
             drift: None,
             drift_offset: [0.0; 2],
             last_regime: FrictionRegime::Idle,
@@ -514,7 +517,7 @@ impl FloorFriction {
     ) -> [f64; 3] {
         if v_star == [0.0; 3] {
             // Nothing moves and nothing pushes: the held impulses are all zero now.
-            self.warm.iter_mut().for_each(|l| *l = [0.0; 2]);
+            self.forget_held_impulses();
             self.last_regime = FrictionRegime::Idle;
             return v_star;
         }
@@ -535,7 +538,7 @@ impl FloorFriction {
             self.dissipation(v_star, g)
         };
         if ke2 > params.kappa * dt * dissipated {
-            self.warm.iter_mut().for_each(|l| *l = [0.0; 2]);
+            self.forget_held_impulses();
             self.last_regime = FrictionRegime::SlideExplicit;
             return [
                 v_star[0] + dt * f[0] / m,
@@ -544,6 +547,7 @@ impl FloorFriction {
             ];
         }
         // Slow branch: projected Gauss–Seidel on the per-point impulses, warm-started.
+        self.warm_zero = false;
         let cap_k = self.mu * m * g * dt;
         let mut v = v_star;
         for ((r, w), l) in self
@@ -611,7 +615,10 @@ impl FloorFriction {
 
     /// Forgets the impulses held from the last step (after a teleport they mean nothing).
     pub fn forget_held_impulses(&mut self) {
-        self.warm.iter_mut().for_each(|l| *l = [0.0; 2]);
+        if !self.warm_zero {
+            self.warm.iter_mut().for_each(|l| *l = [0.0; 2]);
+            self.warm_zero = true;
+        }
     }
 
     /// The warm-start impulses (for the world hash).

@@ -190,6 +190,8 @@ struct Body {
     last_rot: [f64; 2],
     /// A robot's modules, shared with its [`SimBus`] handles.
     robot: Option<Arc<Mutex<RobotModule>>>,
+    /// The footprint in the body frame (counter-clockwise), for recordings and pictures.
+    outline: Vec<[f64; 2]>,
     /// The twist (world frame: vx, vy, ω) handed to rapier this step, and what rapier's contact
     /// solve added to it: the contact impulse over the mass, which the next step's floor
     /// friction counts as load.
@@ -429,6 +431,7 @@ impl World {
             turned: 0.0,
             last_rot: [rot.cos() as f64, rot.sin() as f64],
             robot: None,
+            outline: Vec::new(),
             v_before: [0.0; 3],
             contact_dv: [0.0; 3],
         });
@@ -492,7 +495,7 @@ impl World {
                 .ok_or_else(|| invalid("shape", "degenerate convex piece"))?;
             self.attach(handle, c, mu_c);
         }
-        Ok(self.push_body(
+        let id = self.push_body(
             name,
             BodyKind::Object,
             handle,
@@ -500,7 +503,9 @@ impl World {
             mass,
             inertia,
             com,
-        ))
+        );
+        self.bodies[id.0].outline = spec.shape.outline();
+        Ok(id)
     }
 
     /// Adds a fixed wall.
@@ -526,7 +531,10 @@ impl World {
             ColliderBuilder::cuboid((len / 2.0) as f32, (t / 2.0) as f32),
             mu,
         );
-        Ok(self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]))
+        let id = self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]);
+        let (hx, hy) = (len / 2.0, t / 2.0);
+        self.bodies[id.0].outline = vec![[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]];
+        Ok(id)
     }
 
     /// Gives body `handle` a collider with surface friction `mu` under the world's one contact
@@ -664,18 +672,7 @@ impl World {
                 .bumper_steps
                 .unwrap_or_else(|| libm::round(m.spec.bumper_period / dt).max(1.0) as u64);
             let mask = if all || steps % bumper_steps == 0 {
-                let mut mask = BumperMask::NONE;
-                for (k, sw) in m.spec.switches.iter().enumerate() {
-                    let ray = Ray::new(v32(to_world(sw.base)), v32(rot(sw.direction)));
-                    if self
-                        .physics
-                        .cast_ray(&ray, sw.travel as f32, true, filter)
-                        .is_some()
-                    {
-                        mask = BumperMask(mask.0 | (1 << k));
-                    }
-                }
-                mask
+                self.bumper_mask(&m.spec, &to_world, &rot, filter)
             } else {
                 m.bumpers()
             };
@@ -716,6 +713,71 @@ impl World {
         }
     }
 
+    /// Which of a robot's switches touch something: each switch is a ray of its travel. One
+    /// broad-phase query finds the few colliders near the ring; the rays are cast at those
+    /// alone (a query per ray walked the whole tree twelve times).
+    fn bumper_mask(
+        &self,
+        spec: &RobotSpec,
+        to_world: &impl Fn([f64; 2]) -> [f64; 2],
+        rot: &impl Fn([f64; 2]) -> [f64; 2],
+        filter: QueryFilter<'_>,
+    ) -> BumperMask {
+        let rays = spec.switches.iter().map(|sw| {
+            let o = to_world(sw.base);
+            let d = rot(sw.direction);
+            (Ray::new(v32(o), v32(d)), sw.travel)
+        });
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for (ray, travel) in rays.clone() {
+            for t in [0.0, travel] {
+                let p = [
+                    ray.origin.x as f64 + t * ray.dir.x as f64,
+                    ray.origin.y as f64 + t * ray.dir.y as f64,
+                ];
+                lo = [lo[0].min(p[0]), lo[1].min(p[1])];
+                hi = [hi[0].max(p[0]), hi[1].max(p[1])];
+            }
+        }
+        if !(lo[0] <= hi[0] && lo[1] <= hi[1]) {
+            return BumperMask::NONE; // no switches
+        }
+        // The tree holds the AABBs of the step's start; bodies move far less than this a step.
+        const MARGIN: f64 = 0.05;
+        let aabb = Aabb::new(
+            v32([lo[0] - MARGIN, lo[1] - MARGIN]),
+            v32([hi[0] + MARGIN, hi[1] + MARGIN]),
+        );
+        let query = self.physics.query_pipeline_with_filter(filter);
+        let mut near: [Option<&Collider>; 8] = [None; 8];
+        let mut count = 0;
+        for (_, co) in query.intersect_aabb_conservative(aabb) {
+            if count == near.len() {
+                // A crowd: fall back to a full query per ray.
+                return rays
+                    .enumerate()
+                    .filter(|(_, (ray, travel))| {
+                        query.cast_ray(ray, *travel as f32, true).is_some()
+                    })
+                    .fold(BumperMask::NONE, |m, (k, _)| BumperMask(m.0 | (1 << k)));
+            }
+            near[count] = Some(co);
+            count += 1;
+        }
+        if count == 0 {
+            return BumperMask::NONE;
+        }
+        rays.enumerate()
+            .filter(|(_, (ray, travel))| {
+                near[..count].iter().flatten().any(|co| {
+                    co.shape()
+                        .cast_ray(co.position(), ray, *travel as f32, true)
+                        .is_some()
+                })
+            })
+            .fold(BumperMask::NONE, |m, (k, _)| BumperMask(m.0 | (1 << k)))
+    }
+
     /// Commands a pusher's velocity (m/s, world frame); it keeps it until told otherwise.
     pub fn set_pusher_velocity(&mut self, id: BodyId, v: [f64; 2]) -> Result<(), SimError> {
         self.dirty = true;
@@ -742,6 +804,12 @@ impl World {
             y: t.y as f64,
             theta: libm::atan2(r.sin() as f64, r.cos() as f64),
         })
+    }
+
+    /// The footprint of a body in its own frame (metres, counter-clockwise): an object's shape, a
+    /// wall's rectangle; empty for robots and pushers (their outline is their spec's).
+    pub fn outline(&self, id: BodyId) -> Result<&[[f64; 2]], SimError> {
+        Ok(&self.body(id)?.outline)
     }
 
     /// Cumulative signed rotation since the body was added, radians (unwrapped).
