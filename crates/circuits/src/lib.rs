@@ -21,7 +21,17 @@
 //!
 //! - [`spin`](mod@spin): `(spin)`, turning around the end of a face to reacquire contact (Figure 6b).
 //!
-//! Not yet: graze, steer, ASYNC-ONLINE and Pusher/Steerer.
+//! - [`steer`](mod@steer): `(steer)`, following a [`Path`] from the robot's own odometry with
+//!   its translation compliant (section 5.3, properties 4-6);
+//! - [`protocols::pusher_steerer`](mod@protocols::pusher_steerer): Protocol Pusher/Steerer
+//!   (section 5.3, Figure 11): [`pusher`], [`steerer`], and role trading for back-and-fill
+//!   ([`pusher_steerer()`], section 5.3.2).
+//! - [`graze`](mod@graze): `(graze)`, a guarded move near-parallel to and towards the face after
+//!   an impediment, ending on recontact further along or on the sonar corner detector (section
+//!   5.2);
+//! - [`protocols::async_online`](mod@protocols::async_online): Protocol ASYNC-ONLINE (section
+//!   5.2, Figure 6b): push-track, spin and graze, the same program on any number of robots,
+//!   reorienting the object one way ([`async_online()`]).
 #![no_std]
 
 pub mod align;
@@ -37,9 +47,18 @@ pub mod steer;
 
 pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};
+pub use graze::{GrazeParams, Grazed, graze};
 pub use prim_push::{PushParams, prim_push};
+pub use protocols::{AsyncOnlineParams, AsyncStep, async_online, async_online_observed};
+pub use protocols::{
+    PusherParams, PusherSteererParams, Role, Traded, pusher, pusher_steerer, steerer,
+};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use push_track::{PushTrackParams, Slide, Tracked, push_track};
 pub use rng::Rng;
 pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};
+pub use steer::{
+    Compliance, Located, MAX_PATH_POINTS, Path, PathError, SteerParams, Steered, comply, hold,
+    steer,
+};

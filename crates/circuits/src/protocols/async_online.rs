@@ -1,1 +1,381 @@
-//! Protocol ASYNC-ONLINE (section 5.2): being written (issue 4).
+//! Protocol ASYNC-ONLINE (section 5.2): reorienting a large object by any number of robots,
+//! "on-line, does not rely on *a priori* geometric models, is SPMD, asynchronous, and requires no
+//! communication between the agents". Each robot runs, for ever:
+//!
+//! > 1. (**push-track**) until contact break or impediment
+//! > 2. if contact break then (**spin**)
+//! > 3. if impediment then (**graze**)
+//! >
+//! > [...] When (II) occurs [graze missed the face altogether], the robot executes (**spin**).
+//!
+//! [`async_online`] is that loop, one `.await` after another; it sees only its own robot.
+//!
+//! # One sense of rotation
+//!
+//! Every robot slides the same way along whatever face it is on ([`PushTrackParams::slide`],
+//! left by default), so each imparts torque of the same sign: sliding left along a face, the
+//! robot's force lies left of the centre of friction once it has passed the middle of the face,
+//! and the friction it drags the face with points left too, so the object turns clockwise
+//! (seen from above) and the robots walk round it clockwise, face after face.
+//!
+//! The exception is the first half of a face, entered at its right end after a spin: there the
+//! normal force lies *right* of the centre and turns the object the wrong way. On a short face
+//! the drag's lever arm (half the long side) outweighs it; on a long face it does not (on the
+//! couch a robot 150 mm from a corner pushes with a 765 mm arm the wrong way against the drag's
+//! 380 mm). Worse, that is unstable: the object turning counter-clockwise turns the face under
+//! the robot's held heading until the push falls inside the friction cone, the robot stops
+//! sliding, and it goes on turning the object the wrong way at its full lever arm, and then
+//! slides *right*, off the wrong end (tests/spin.rs saw a lone robot turn a box either way by
+//! seed; a first version of this protocol, without the sensor below, turned the couch
+//! counter-clockwise in 4 of 6 seeds).
+//!
+//! So the push-track here carries section 5.2.1's "independent sensor [...] to detect the
+//! situation where the robot applies a force that is within the friction cone at the point of
+//! contact. (graze) [...] can then be invoked to place the robot to B', for a better lever arm":
+//! [`push_track_sensing`] also ends when the contact's bearing (the face normal, from the
+//! bumpers) has come within [`cone`](AsyncOnlineParams::cone) of the heading, and the robot then
+//! grazes on, as after an impediment, toward the middle of the face and past it. A spin lands
+//! where the next slide imparts the same sign, or the sensor moves the robot on until it does.
+//!
+//! # Where a spin lands
+//!
+//! By the time a robot slides off the end of a face, the object has usually turned clockwise
+//! under its held heading, so the heading is more than the push-track angle off the face normal
+//! (60-80° is common). [`spin`] clears the corner along the heading and turns a fixed angle; from
+//! such a heading it would clear sideways and come back to the corner. So the protocol measures
+//! the angle from the last bumper reading on the face ([`Pushed::off_normal`]), turns back to
+//! at most [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a
+//! turn of a right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then
+//! 120-280 mm along the next face, not on its corner). A spin that finds no face (the object
+//! moved while the robot went round) is followed by a sonar search ([`seek`]): stand still until
+//! every unit has pinged, turn to one of the nearest echoes and approach it.
+//!
+//! # Speeds
+//!
+//! The defaults are quicker than the circuits' own (push 120 mm/s, approach 120 mm/s, turns
+//! 45°/s, no centring sweep in align: the push-track angle need not be exact) because a couch
+//! takes many minutes to turn three times.
+//!
+//! # Measured
+//!
+//! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
+//! contacts, seeds 0-19: two robots turn it 1080° clockwise in 20/20 runs (mean 622 s, at most
+//! 890 s; the largest turn back in any run 42°); with one of the two halted at 60 s the other
+//! turns it on in 19/20. Three and four robots turn it the same way but **not faster**: 1.32 and
+//! 1.24°/s against two robots' 1.60°/s (seeds 0-9, 300 s), with more impediments and missed
+//! spins per run; section 7's "perhaps at a faster rate" is not reproduced.
+//!
+//! # Stopping
+//!
+//! The protocol never ends by itself: [`async_online`] returns only on a bus or argument error.
+//! To stop a robot, race the program against a condition or a sleep
+//! ([`race`](mobot_core::tasks::race)): the dropped motion stops its axes. The robots do not
+//! depend on each other, so the others carry on.
+
+use core::convert::Infallible;
+
+use mobot_core::bus::{Bus, SonarRing};
+use mobot_core::units::{Seconds, SonarId};
+use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
+
+use crate::align::{AlignParams, Aligned, align, approach};
+use crate::contact::BumperLayout;
+use crate::graze::{GrazeParams, Grazed, graze};
+use crate::prim_push::{PushParams, prim_push};
+use crate::push_track::{PushTrackParams, Slide, Tracked};
+use crate::rng::Rng;
+use crate::spin::{SpinParams, spin};
+
+/// The settings of ASYNC-ONLINE.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AsyncOnlineParams {
+    /// The push-track (its `slide` is the sense of rotation: left turns the object clockwise).
+    pub track: PushTrackParams,
+    /// The friction-cone sensor: a push-track also ends when the contact's bearing has come
+    /// within this many degrees of the heading (the face has turned the wrong way until the
+    /// push lies nearly inside the friction cone), and the robot grazes on as after an
+    /// impediment. `0` turns the sensor off (the report's three-line loop).
+    pub cone: f32,
+    /// Ticks the bearing must stay inside `cone` before the sensor fires.
+    pub cone_ticks: u32,
+    /// The spin after a contact break. Its `turn` is replaced by a right angle plus the
+    /// heading's angle off the face normal as the bumpers last read it, at most
+    /// [`clear_angle`](AsyncOnlineParams::clear_angle) (the robot first turns back to that), since
+    /// the object has usually turned under the held heading since the push began.
+    pub spin: SpinParams,
+    /// The graze after an impediment.
+    pub graze: GrazeParams,
+    /// The largest angle off the old face's normal at which a spin clears the corner, degrees.
+    pub clear_angle: f32,
+    /// When a spin finds nothing: look for the nearest sonar echo and approach it, at most this
+    /// many times before trying the spin's search again.
+    pub seek: u32,
+    /// How long to stand still so that every sonar unit has pinged, s.
+    pub seek_wait: f32,
+    /// The longest approach toward a sonar echo, mm.
+    pub seek_reach: f32,
+    /// The search chooses among the echoes within this many mm of the nearest.
+    pub seek_spread: f32,
+    /// Seed of the robot's own random choices (align's reacquire); give each robot its own.
+    pub seed: u64,
+}
+
+impl Default for AsyncOnlineParams {
+    fn default() -> Self {
+        // Quicker than the circuits' defaults: no centring sweep in align (the push-track
+        // angle need not be exact), faster turns and moves.
+        let align = AlignParams {
+            approach_vel: 120.0,
+            rotate_vel: 45.0,
+            centre: false,
+            ..AlignParams::default()
+        };
+        AsyncOnlineParams {
+            track: PushTrackParams {
+                push: PushParams {
+                    vel: 120.0,
+                    ..PushParams::default()
+                },
+                align,
+                ..PushTrackParams::default()
+            },
+            cone: 20.0,
+            cone_ticks: 5,
+            spin: SpinParams {
+                clear: 400.0,
+                retries: 2,
+                align: AlignParams {
+                    reach: 450.0,
+                    ..align
+                },
+                ..SpinParams::default()
+            },
+            // A shorter graze than the circuit's default: no parallel leg, 246 mm along the face
+            // instead of 633 (the couch's short face is 760 mm). At this standoff the sonar is
+            // inside its minimum range, so the distance limit detects the end.
+            graze: GrazeParams {
+                back_off: 150.0,
+                skim: 0.0,
+                angle: 30.0,
+                vel: 150.0,
+                rotate_vel: 90.0,
+                ..GrazeParams::default()
+            },
+            clear_angle: 40.0,
+            seek: 3,
+            seek_wait: 0.6,
+            seek_reach: 2500.0,
+            seek_spread: 1000.0,
+            seed: 0,
+        }
+    }
+}
+
+/// What a robot just did, for logs and experiments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AsyncStep {
+    /// A push-track ended so.
+    Tracked(Tracked),
+    /// A push-track was ended by the friction-cone sensor.
+    InsideCone,
+    /// A spin ended; whether it reacquired contact.
+    Spun(bool),
+    /// A graze ended so.
+    Grazed(Grazed),
+    /// A sonar search ended; whether it found the object.
+    Sought(bool),
+}
+
+/// Protocol ASYNC-ONLINE on one robot, for ever (the program a scenario registers as
+/// `"async-online"`). Returns only on a bus or argument error.
+pub async fn async_online<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+) -> Result<Infallible, MotionError<B::Error>> {
+    async_online_observed(r, p, |_| {}).await
+}
+
+/// [`async_online`], telling `on_step` of every push-track, spin and graze.
+pub async fn async_online_observed<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+    mut on_step: impl FnMut(AsyncStep),
+) -> Result<Infallible, MotionError<B::Error>> {
+    let mut rng = Rng::new(p.seed);
+    loop {
+        // 1. (push-track) until contact break or impediment
+        let pushed = push_track_sensing(r, p, &mut rng).await?;
+        on_step(
+            pushed
+                .ended
+                .map_or(AsyncStep::InsideCone, AsyncStep::Tracked),
+        );
+        match pushed.ended {
+            // 2. if contact break then (spin)
+            Some(Tracked::ContactBreak) => {
+                spin_round(r, p, pushed.off_normal, &mut rng, &mut on_step).await?
+            }
+            // 3. if impediment then (graze); when it misses the face altogether, (spin)
+            _ => {
+                let grazed = graze(r, p.track.slide, pushed.off_normal, &p.graze).await?;
+                on_step(AsyncStep::Grazed(grazed));
+                if grazed == Grazed::PassedEnd {
+                    // The graze ends running along the face, converging at its angle.
+                    spin_round(r, p, 90.0 - p.graze.angle, &mut rng, &mut on_step).await?;
+                }
+            }
+        }
+    }
+}
+
+/// `(spin)` round the end of the face, from a heading `off_normal` degrees off its normal toward
+/// the slide side, then [`seek`] until the object is found again (see the module docs).
+async fn spin_round<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+    off_normal: f32,
+    rng: &mut Rng,
+    on_step: &mut impl FnMut(AsyncStep),
+) -> Result<(), MotionError<B::Error>> {
+    // Go round the corner at no more than `clear_angle` off the old face's normal (a heading
+    // the object has turned far off the normal would clear the corner sideways, along the old
+    // face, and come back to the corner), then turn square to the next face.
+    let clear_off = off_normal.min(p.clear_angle);
+    let side = match p.track.slide {
+        Slide::Left => 1.0,
+        Slide::Right => -1.0,
+    };
+    if off_normal > clear_off {
+        r.tolerate_impediments(
+            r.rotate()
+                .by(-side * (off_normal - clear_off))
+                .vel(p.spin.align.rotate_vel * 2.0),
+        )
+        .await?;
+    }
+    let around = SpinParams {
+        turn: 90.0 + clear_off,
+        ..p.spin
+    };
+    let mut found = spin(r, p.track.slide, &around).await?;
+    on_step(AsyncStep::Spun(found));
+    // Lost (the object moved off while the robot went round): find it again by sonar.
+    for _ in 0..p.seek {
+        if found {
+            break;
+        }
+        found = seek(r, p, rng).await?;
+        on_step(AsyncStep::Sought(found));
+    }
+    Ok(())
+}
+
+/// How a sensing push-track ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pushed {
+    /// `Some` as [`push_track`](crate::push_track::push_track) ends; `None` when the
+    /// friction-cone sensor ended it.
+    pub ended: Option<Tracked>,
+    /// The heading's angle off the face normal toward the slide side when the push ended, from
+    /// the last bumper reading on the face (at least the push-track's angle), degrees.
+    pub off_normal: f32,
+}
+
+/// `(push-track)` (= `(align)` ; `(prim-push)` at an angle to the face, as
+/// [`push_track`](crate::push_track::push_track)) with section 5.2.1's independent sensor: the
+/// push also ends when the contact's bearing comes within
+/// [`cone`](AsyncOnlineParams::cone) of the heading.
+pub async fn push_track_sensing<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+    rng: &mut Rng,
+) -> Result<Pushed, MotionError<B::Error>> {
+    let t = &p.track;
+    let not_found = Pushed {
+        ended: Some(Tracked::ContactBreak),
+        off_normal: t.angle,
+    };
+    // (align): face the face, square.
+    if align(r, &t.align, rng).await? == Aligned::Failed {
+        return Ok(not_found);
+    }
+    let side = match t.slide {
+        Slide::Left => 1.0,
+        Slide::Right => -1.0,
+    };
+    r.tolerate_impediments(r.rotate().by(side * t.angle).vel(t.align.rotate_vel))
+        .await?;
+    // (prim-push), heading held, until contact break (every switch open for `break_ticks`) or
+    // the push has come inside the cone. The face lies on the side away from the slide: its
+    // normal's bearing is −side·off_normal. Bearings beyond 80° are the contact rolling round
+    // the corner at the end, not the face.
+    let layout = BumperLayout::of_robot(r);
+    let (mut open_for, mut inside_for) = (0, 0);
+    let mut off_normal = t.angle;
+    let watch = |s: &MotionStatus| {
+        open_for = if s.bumpers.is_empty() {
+            open_for + 1
+        } else {
+            0
+        };
+        if open_for >= t.break_ticks {
+            return Some(Tracked::ContactBreak);
+        }
+        let off = layout.contact_bearing(s.bumpers).map(|b| -side * b.0);
+        if let Some(off) = off.filter(|o| *o < 80.0) {
+            off_normal = off.max(t.angle);
+        }
+        inside_for = if off.is_some_and(|o| libm::fabsf(o) < p.cone) {
+            inside_for + 1
+        } else {
+            0
+        };
+        (p.cone > 0.0 && inside_for >= p.cone_ticks.max(1)).then_some(Tracked::Impediment)
+    };
+    let ended = match prim_push(r, &t.push, watch).await? {
+        Outcome::Until(Tracked::ContactBreak) => Some(Tracked::ContactBreak),
+        Outcome::Until(_) => None,
+        _ => Some(Tracked::Impediment),
+    };
+    Ok(Pushed { ended, off_normal })
+}
+
+/// Finds the object again by sonar: stands still until every unit has pinged, turns to one of
+/// the units whose echo is within [`seek_spread`](AsyncOnlineParams::seek_spread) of the nearest
+/// (chosen at random: the nearest echo may be another robot, standing still, and a robot that
+/// always chose it would never leave it), and approaches it. Returns whether it touched
+/// anything.
+pub async fn seek<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+    rng: &mut Rng,
+) -> Result<bool, MotionError<B::Error>> {
+    r.sleep(Seconds(p.seek_wait)).await?;
+    let n = r.with_bus(|bus| bus.sonar_count()).min(32);
+    let mut echoes = [None::<f32>; 32];
+    for (i, echo) in echoes.iter_mut().enumerate().take(n as usize) {
+        *echo = r.read_sonar(SonarId(i as u8))?.map(|m| m.0);
+    }
+    let Some(nearest) = echoes.iter().flatten().copied().reduce(f32::min) else {
+        return Ok(false);
+    };
+    let near = |e: &Option<f32>| e.is_some_and(|d| d <= nearest + p.seek_spread);
+    let candidates = echoes.iter().filter(|e| near(e)).count();
+    let pick = (rng.next_u64() % candidates as u64) as usize;
+    let Some((unit, Some(range))) = echoes.iter().enumerate().filter(|(_, e)| near(e)).nth(pick)
+    else {
+        return Ok(false);
+    };
+    let bearing = r.with_bus(|bus| bus.sonar_bearing(SonarId(unit as u8))).0;
+    r.tolerate_impediments(
+        r.rotate()
+            .by(crate::contact::wrap(bearing))
+            .vel(p.spin.align.rotate_vel * 2.0),
+    )
+    .await?;
+    let toward = AlignParams {
+        reach: (range + 400.0).min(p.seek_reach),
+        ..p.spin.align
+    };
+    approach(r, &toward).await
+}

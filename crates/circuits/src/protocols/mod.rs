@@ -5,4 +5,8 @@ pub mod async_online;
 pub mod pusher_steerer;
 pub mod two_m_theta;
 
+pub use async_online::{AsyncOnlineParams, AsyncStep, async_online, async_online_observed};
+pub use pusher_steerer::{
+    PusherParams, PusherSteererParams, Role, Traded, pusher, pusher_steerer, steerer,
+};
 pub use two_m_theta::{Shift, TwoMThetaParams, shift, two_m_theta};

@@ -1,0 +1,473 @@
+//! ASYNC-ONLINE experiments (section 5.2, Figures 6b and 7; section 7: "when the same code is
+//! distributed over multiple robots, the output of the system is the same (e.g., the object
+//! rotates), but perhaps at a faster rate").
+//!
+//! The scene: a couch (mobot_sim's `Shape::Couch`, 1830 × 760 mm, six robot diameters long) of a
+//! seeded mass in 20-30 kg (up to twice TOMMY's 15 kg), μ_s = 0.5, μ_c = 0.3, at a seeded heading;
+//! TOMMYs at seeded random starting contacts on its faces (anywhere a robot radius from a corner
+//! and two diameters from each other), facing the face within ±5°. Every robot runs the same
+//! `async_online` program with default parameters and its own seed; nothing else.
+//!
+//! Measured (2026-12-12, seeds 0-19, deterministic; about 6 minutes of wall time for the file
+//! on two shared cores):
+//!
+//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 457-890 s (mean
+//!   622 s, 1.74°/s); the largest turn back (counter-clockwise from the furthest point reached)
+//!   in any run was 42°;
+//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.60°/s, 3 robots 1.32°/s
+//!   (−18%), 4 robots 1.24°/s (−23%). More robots are **not** faster here. What was measured:
+//!   more impediments and missed spins per run (impediments 9.0, 10.9, 20.3; missed spins 3.4,
+//!   6.5, 6.5). A likely reason, not measured: one TOMMY (180 N) already moves the couch
+//!   (≤ 147 N of floor friction) at its full pushing speed, so extra pushers add traffic, not
+//!   speed;
+//! - one of two robots halted at 60 s: in 19/20 runs the other turned the couch on by 114-600°
+//!   in the next 300 s (mean 311°, 1.04°/s); in one (seed 15) it did not (−4°).
+
+use std::cell::Cell;
+use std::rc::Rc;
+
+use mobot_circuits::{AsyncOnlineParams, AsyncStep, Grazed, Rng, Tracked, async_online_observed};
+use mobot_core::tasks::{Either, race};
+use mobot_core::units::Seconds;
+use mobot_sim::runner::{RobotId, Runner};
+use mobot_sim::{
+    BodyId, COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig,
+};
+
+const R: f64 = ROBOT_DIAMETER / 2.0;
+/// The goal: three complete revolutions, one sense (clockwise: the robots slide left).
+const GOAL_DEG: f64 = 1080.0;
+
+/// What one run measured.
+#[derive(Clone, Copy, Debug, Default)]
+struct Run {
+    seed: u64,
+    robots: usize,
+    mass: f64,
+    /// Clockwise rotation at the end, degrees (the goal's sense).
+    turned: f64,
+    /// Simulated seconds to reach the goal, if it was reached.
+    reached: Option<f64>,
+    /// Simulated seconds run.
+    time: f64,
+    /// The largest turn back against the goal's sense from the furthest point reached so far.
+    back: f64,
+    breaks: u32,
+    impediments: u32,
+    grazes_recontact: u32,
+    grazes_missed: u32,
+    spins_missed: u32,
+    inside_cone: u32,
+    seeks: u32,
+    /// Clockwise rotation at the mark time, degrees.
+    at_mark: Option<f64>,
+}
+
+/// Where a robot starts: a point on the couch's outline (object frame), its face's inward
+/// normal, at random along the perimeter but at least a robot radius from a corner and two
+/// diameters from the robots placed before it.
+fn start_contacts(pick: &mut Rng, n: usize) -> Vec<([f64; 2], f64)> {
+    let [a, b] = COUCH_SIZE;
+    let (ha, hb) = (a / 2.0, b / 2.0);
+    let perimeter = 2.0 * (a + b);
+    let mut out: Vec<([f64; 2], f64)> = Vec::new();
+    while out.len() < n {
+        let s = pick.uniform(0.0, perimeter as f32) as f64;
+        // Faces counter-clockwise from the bottom one; (point, inward normal heading).
+        let (p, normal, along, len) = if s < a {
+            ([-ha + s, -hb], 90.0, s, a)
+        } else if s < a + b {
+            ([ha, -hb + (s - a)], 180.0, s - a, b)
+        } else if s < 2.0 * a + b {
+            ([ha - (s - a - b), hb], -90.0, s - a - b, a)
+        } else {
+            ([-ha, hb - (s - 2.0 * a - b)], 0.0, s - 2.0 * a - b, b)
+        };
+        if along < R || along > len - R {
+            continue;
+        }
+        let n_rad = f64::to_radians(normal);
+        let centre = [
+            p[0] - (R + 0.001) * n_rad.cos(),
+            p[1] - (R + 0.001) * n_rad.sin(),
+        ];
+        if out
+            .iter()
+            .any(|(c, _)| (c[0] - centre[0]).hypot(c[1] - centre[1]) < 2.0 * ROBOT_DIAMETER)
+        {
+            continue;
+        }
+        out.push((centre, normal));
+    }
+    out
+}
+
+/// Halt robot 0 after this many seconds (its program ends; it stands where it was).
+#[derive(Clone, Copy)]
+struct Halt(Option<f64>);
+
+/// The seeded scene: the couch (its mass and heading from the seed) and `robots` TOMMYs at
+/// random starting contacts. Returns the runner, the couch, the robots and the couch's mass.
+fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
+    let mut pick = Rng::new(seed ^ 0xA5_0411);
+    let mass = pick.uniform(20.0, 30.0) as f64;
+    let couch_heading = pick.uniform(-180.0, 180.0) as f64;
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let couch_pose = Pose {
+        x: 0.0,
+        y: 0.0,
+        theta: couch_heading.to_radians(),
+    };
+    let couch = run
+        .world_mut()
+        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), couch_pose)
+        .unwrap();
+    let mut ids = Vec::new();
+    for (i, (c, normal)) in start_contacts(&mut pick, robots).into_iter().enumerate() {
+        let (s, co) = couch_pose.theta.sin_cos();
+        let jitter = pick.uniform(-5.0, 5.0) as f64;
+        let pose = Pose {
+            x: co * c[0] - s * c[1],
+            y: s * c[0] + co * c[1],
+            theta: (normal + couch_heading + jitter).to_radians(),
+        };
+        ids.push(
+            run.add_robot(&format!("tommy{i}"), &RobotSpec::tommy(), pose)
+                .unwrap(),
+        );
+    }
+    (run, couch, ids, mass)
+}
+
+/// Every robot's program parameters: the defaults, with the robot's own seed.
+fn params(seed: u64, robot: usize) -> AsyncOnlineParams {
+    AsyncOnlineParams {
+        seed: seed.wrapping_mul(31).wrapping_add(robot as u64),
+        ..AsyncOnlineParams::default()
+    }
+}
+
+/// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until the goal, if
+/// `stop_at_goal`), noting the couch's rotation at `mark` seconds.
+fn reorient(
+    seed: u64,
+    robots: usize,
+    limit: f64,
+    halt: Halt,
+    stop_at_goal: bool,
+    mark: f64,
+) -> Run {
+    let (mut run, couch, ids, mass) = scene(seed, robots);
+    let log = Rc::new(Cell::new(Run::default()));
+    for (i, &id) in ids.iter().enumerate() {
+        let params = params(seed, i);
+        let log = log.clone();
+        let halt_at = if i == 0 { halt.0 } else { None };
+        run.spawn(id, move |r| async move {
+            let program = async_online_observed(&r, &params, |step| {
+                let mut l = log.get();
+                match step {
+                    AsyncStep::Tracked(Tracked::ContactBreak) => l.breaks += 1,
+                    AsyncStep::Tracked(Tracked::Impediment) => l.impediments += 1,
+                    AsyncStep::Grazed(Grazed::Recontact) => l.grazes_recontact += 1,
+                    AsyncStep::Grazed(Grazed::PassedEnd) => l.grazes_missed += 1,
+                    AsyncStep::Spun(false) => l.spins_missed += 1,
+                    AsyncStep::Spun(true) => {}
+                    AsyncStep::InsideCone => l.inside_cone += 1,
+                    AsyncStep::Sought(_) => l.seeks += 1,
+                }
+                log.set(l);
+            });
+            match halt_at {
+                None => match program.await? {},
+                Some(t) => match race(program, r.sleep(Seconds(t as f32))).await {
+                    Either::Left(e) => match e? {},
+                    Either::Right(slept) => slept,
+                },
+            }
+        })
+        .unwrap();
+    }
+    let mut out = Run {
+        seed,
+        robots,
+        mass,
+        ..Run::default()
+    };
+    let mut furthest = 0.0f64;
+    while run.world().time() < limit {
+        run.tick().unwrap();
+        let cw = -run.world().turned(couch).unwrap().to_degrees();
+        furthest = furthest.max(cw);
+        out.back = out.back.max(furthest - cw);
+        if out.at_mark.is_none() && run.world().time() >= mark {
+            out.at_mark = Some(cw);
+        }
+        if out.reached.is_none() && cw >= GOAL_DEG {
+            out.reached = Some(run.world().time());
+            if stop_at_goal {
+                break;
+            }
+        }
+    }
+    let l = log.get();
+    Run {
+        turned: -run.world().turned(couch).unwrap().to_degrees(),
+        time: run.world().time(),
+        breaks: l.breaks,
+        impediments: l.impediments,
+        grazes_recontact: l.grazes_recontact,
+        grazes_missed: l.grazes_missed,
+        spins_missed: l.spins_missed,
+        inside_cone: l.inside_cone,
+        seeks: l.seeks,
+        ..out
+    }
+}
+
+fn print(r: &Run) {
+    println!(
+        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {}",
+        r.seed,
+        r.robots,
+        r.mass,
+        r.turned,
+        r.time,
+        r.reached.map_or("-".to_string(), |t| format!("{t:.0} s")),
+        r.back,
+        r.breaks,
+        r.impediments,
+        r.grazes_recontact,
+        r.grazes_missed,
+        r.spins_missed,
+        r.inside_cone,
+        r.seeks
+    );
+}
+
+/// Runs `f` over `seeds` on two threads (each builds its own world), in seed order.
+fn over_seeds(seeds: std::ops::Range<u64>, f: impl Fn(u64) -> Run + Sync) -> Vec<Run> {
+    let seeds: Vec<u64> = seeds.collect();
+    let mut runs: Vec<Run> = std::thread::scope(|s| {
+        let hs: Vec<_> = (0..2u64)
+            .map(|k| {
+                let (seeds, f) = (&seeds, &f);
+                s.spawn(move || {
+                    seeds
+                        .iter()
+                        .filter(|&&x| x % 2 == k)
+                        .map(|&seed| f(seed))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        hs.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    runs.sort_by_key(|r| r.seed);
+    runs
+}
+
+fn mean(xs: impl Iterator<Item = f64>) -> f64 {
+    let (n, s) = xs.fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
+    s / n.max(1) as f64
+}
+
+/// Simulated seconds allowed for three revolutions with two robots.
+const LIMIT_2: f64 = 1200.0;
+
+#[test]
+fn two_robots_turn_the_couch_three_revolutions_one_way() {
+    let runs = over_seeds(0..20, |seed| {
+        reorient(seed, 2, LIMIT_2, Halt(None), true, 0.0)
+    });
+    for r in &runs {
+        print(r);
+    }
+    let reached: Vec<f64> = runs.iter().filter_map(|r| r.reached).collect();
+    let ok = reached.len();
+    println!(
+        "ASYNC-ONLINE, 2 robots: {ok}/{} turned the couch ≥ {GOAL_DEG}° clockwise within {LIMIT_2} s; mean time to {GOAL_DEG}° {:.0} s ({:.2}°/s); largest turn back {:.1}°",
+        runs.len(),
+        mean(reached.iter().copied()),
+        GOAL_DEG / mean(reached.iter().copied()),
+        runs.iter().map(|r| r.back).fold(0.0, f64::max),
+    );
+    assert!(
+        ok * 100 >= 95 * runs.len(),
+        "{ok}/{} reached the goal",
+        runs.len()
+    );
+    // One sense: every run ends clockwise, none ever turned back by half a revolution.
+    for r in &runs {
+        assert!(
+            r.turned > 360.0 && r.back < 180.0,
+            "seed {}: {:?}",
+            r.seed,
+            r
+        );
+    }
+}
+
+/// Seconds over which the turning rate is measured for 2, 3 and 4 robots.
+const RATE_WINDOW: f64 = 300.0;
+/// Clockwise turn every run with 2, 3 or 4 robots makes in `RATE_WINDOW`, degrees.
+const SAME_WAY_DEG: f64 = 90.0;
+
+/// Section 7: "when the same code is distributed over multiple robots, the output of the system
+/// is the same (e.g., the object rotates), but perhaps at a faster rate". What is asserted is the
+/// first part: with 3 and 4 robots running the same program the couch turns the same way,
+/// clockwise by at least `SAME_WAY_DEG` in every run. The rate against the robot count is
+/// printed; it is **not** faster here (see the module docs), so that is not asserted.
+#[test]
+fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
+    let mut rates = Vec::new();
+    for robots in [2, 3, 4] {
+        let runs = over_seeds(0..10, |seed| {
+            reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
+        });
+        let rate = mean(runs.iter().map(|r| r.turned / r.time));
+        let lowest = runs
+            .iter()
+            .map(|r| r.turned / r.time)
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "ASYNC-ONLINE, {robots} robots: {:.2}°/s clockwise on average over {} seeds × {RATE_WINDOW} s (lowest {lowest:.2}°/s; impediments {:.1}, grazes {:.1}, spins missed {:.1} per run)",
+            rate,
+            runs.len(),
+            mean(runs.iter().map(|r| r.impediments as f64)),
+            mean(
+                runs.iter()
+                    .map(|r| (r.grazes_recontact + r.grazes_missed) as f64)
+            ),
+            mean(runs.iter().map(|r| r.spins_missed as f64)),
+        );
+        for r in &runs {
+            assert!(
+                r.turned >= SAME_WAY_DEG,
+                "{robots} robots, seed {}: {:?}",
+                r.seed,
+                r
+            );
+        }
+        rates.push(rate);
+    }
+    println!(
+        "rate against robot count: 2 → {:.2}°/s, 3 → {:.2}°/s ({:+.0}%), 4 → {:.2}°/s ({:+.0}%)",
+        rates[0],
+        rates[1],
+        100.0 * (rates[1] / rates[0] - 1.0),
+        rates[2],
+        100.0 * (rates[2] / rates[0] - 1.0)
+    );
+}
+
+/// Robot 0 is halted at this time (its program ends; it stands where it is).
+const HALT_AT: f64 = 60.0;
+/// The other's turning is measured from this time to the end.
+const AFTER: f64 = 100.0;
+const HALT_LIMIT: f64 = 400.0;
+/// Clockwise turn the other robot must still make between `AFTER` and the end, degrees.
+const CARRIES_ON_DEG: f64 = 90.0;
+
+/// Robot 0's program ends at `HALT_AT` (raced against a sleep: the dropped motion stops its
+/// axes) and it stands where it stopped, holding its position; robot 1 runs on alone. Asserted:
+/// in at least 95% of the runs the couch turns on clockwise by `CARRIES_ON_DEG` or more between
+/// `AFTER` and `HALT_LIMIT`.
+#[test]
+fn when_one_robot_stops_the_other_carries_on_turning() {
+    let runs = over_seeds(0..20, |seed| {
+        reorient(seed, 2, HALT_LIMIT, Halt(Some(HALT_AT)), false, AFTER)
+    });
+    let after = |r: &Run| r.turned - r.at_mark.unwrap_or(r.turned);
+    for r in &runs {
+        println!(
+            "seed {:2}: turned {:+6.1}° by {AFTER} s, {:+6.1}° more by {HALT_LIMIT} s with one robot",
+            r.seed,
+            r.at_mark.unwrap_or(f64::NAN),
+            after(r)
+        );
+    }
+    let ok = runs.iter().filter(|r| after(r) >= CARRIES_ON_DEG).count();
+    println!(
+        "ASYNC-ONLINE, one of 2 robots halted at {HALT_AT} s: in {ok}/{} runs the other turned the couch ≥ {CARRIES_ON_DEG}° further clockwise in {} s (mean {:.1}°, {:.2}°/s)",
+        runs.len(),
+        HALT_LIMIT - AFTER,
+        mean(runs.iter().map(after)),
+        mean(runs.iter().map(after)) / (HALT_LIMIT - AFTER),
+    );
+    assert!(ok * 100 >= 95 * runs.len(), "{ok}/{}", runs.len());
+}
+
+/// A diagnostic, not an experiment: prints every step of every robot with its place in the
+/// couch's frame. `SEED=5 ROBOTS=2 LIMIT=200 cargo test -p mobot-circuits --test async_online
+/// trace -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn trace() {
+    let env = |k: &str, d: u64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(d)
+    };
+    let (seed, robots, limit) = (
+        env("SEED", 0),
+        env("ROBOTS", 2) as usize,
+        env("LIMIT", 200) as f64,
+    );
+    let (mut run, couch, ids, _) = scene(seed, robots);
+    let steps: Vec<Rc<Cell<Option<AsyncStep>>>> =
+        (0..robots).map(|_| Rc::new(Cell::new(None))).collect();
+    // HALT=t halts robot 0 at t seconds.
+    let halt = std::env::var("HALT")
+        .ok()
+        .and_then(|s| s.parse::<f32>().ok());
+    for (i, &id) in ids.iter().enumerate() {
+        let (params, st) = (params(seed, i), steps[i].clone());
+        let halt_at = halt.filter(|_| i == 0).unwrap_or(1e9);
+        run.spawn(id, move |r| async move {
+            let program = async_online_observed(&r, &params, |step| st.set(Some(step)));
+            match race(program, r.sleep(Seconds(halt_at))).await {
+                Either::Left(e) => match e? {},
+                Either::Right(slept) => slept,
+            }
+        })
+        .unwrap();
+    }
+    while run.world().time() < limit {
+        run.tick().unwrap();
+        let w = run.world();
+        let cp = w.pose(couch).unwrap();
+        for (i, st) in steps.iter().enumerate() {
+            if let Some(step) = st.take() {
+                let p = w.pose(run.body(ids[i]).unwrap()).unwrap();
+                let (dx, dy) = (p.x - cp.x, p.y - cp.y);
+                let (s, c) = cp.theta.sin_cos();
+                println!(
+                    "t {:6.1} robot {i} {:?} at couch-frame ({:+5.0}, {:+5.0}) mm heading {:+4.0}°, couch turned {:+6.1}°",
+                    w.time(),
+                    step,
+                    (c * dx + s * dy) * 1000.0,
+                    (-s * dx + c * dy) * 1000.0,
+                    (p.theta - cp.theta).to_degrees().rem_euclid(360.0),
+                    -w.turned(couch).unwrap().to_degrees()
+                );
+            }
+        }
+    }
+    let w = run.world();
+    let cp = w.pose(couch).unwrap();
+    for (i, &id) in ids.iter().enumerate() {
+        let p = w.pose(run.body(id).unwrap()).unwrap();
+        println!(
+            "end: robot {i} {:.0} mm from the couch's centre; couch turned {:+.1}°",
+            (p.x - cp.x).hypot(p.y - cp.y) * 1000.0,
+            -w.turned(couch).unwrap().to_degrees()
+        );
+    }
+}

@@ -1,0 +1,377 @@
+//! The `(steer)` experiments (report section 5.3, Figure 11): a 600 mm × 800 mm, 20 kg box
+//! (μ_s = 0.5: 98 N of floor friction, μ_c = 0.3 against the robots) between two TOMMYs. The
+//! front robot faces the box's leading face and runs [`steerer`] (the `(steer)` circuit with a
+//! path for its own centre, from its own odometry); the rear one runs [`pusher`] (align ∥
+//! prim-push, no path). Every run has the robots' seeded encoder noise.
+//!
+//! - **90° arc** (`ninety_degree_arc_recovers_from_a_poor_placement`): 200 mm straight, a 2.5 m
+//!   radius left arc through 90°, 1.2 m straight. The Pusher starts 50-120 mm off the middle of
+//!   the trailing face (left on even seeds, right on odd ones) with ±1° of heading: when it is on
+//!   the left, its push first turns the box the wrong way (clockwise), as in Figure 11 (b)-(c).
+//!   Success: the Steerer reaches the path's end within 150 s and the box's faces end within 10°
+//!   of perpendicular to the path (box heading within 10° of 90°). Measured: 20/20 succeed; all
+//!   10 left placements first turn the box the wrong way, by 1.7°-8.8°, and recover; face errors
+//!   at the end 0.1°-6.1°; ~65 s each. By its own odometry the Steerer is never more than pure
+//!   pursuit's L²/2R = 32 mm off the path (asserted); by ground truth up to 204 mm (its
+//!   dead-reckoning drifts), the box centre up to 361 mm (it trails the Steerer on the inside of
+//!   the curve). Not asserted, measured once: with offsets of 120-200 mm only 10/20 succeed (the
+//!   box spins away from the Steerer).
+//! - **Free compliance** (`a_free_rolling_steerer_does_not_steer`): the same arc with the
+//!   translation axis left `Drive::Compliant` (no resistance at all) and the Pusher centred: the
+//!   Steerer follows its path, but a robot that resists nothing along its heading can push the
+//!   box only across its heading, and the box goes on roughly straight. Measured: 0/20 succeed
+//!   (face errors 46°-67°; mean final box heading −5°). This is why [`Compliance::Brake`] (yield
+//!   above 40 N) is the default.
+//! - **15.24 m (50 ft) path** (`fifty_foot_curving_path`, 10 seeds, see [`SEEDS_50_FT`]): left 60°
+//!   (R 3 m), right 90° (R 2.5 m), left 60° (R 3 m) with straights between, Pusher within ±50 mm
+//!   of the middle. Cross-track error of the Steerer's and the box's centres, ground truth,
+//!   sampled every 0.25 s. Measured: 10/10 reach the end with face errors 0.2°-3.3° in 187-189 s;
+//!   Steerer: max 561 mm (worst run), RMS 109 mm (mean over runs), 32 mm by its own odometry;
+//!   box centre: max 515 mm, RMS 123 mm. The error is the Steerer's dead reckoning (0.5°/√m of
+//!   heading drift): it follows the path it believes it is on to within pure pursuit's 32 mm.
+
+mod pusher_steerer_scene;
+
+use std::cell::Cell;
+use std::rc::Rc;
+
+use mobot_circuits::{
+    Compliance, Path, PathError, PusherParams, PusherSteererParams, Rng, Role, SteerParams, pusher,
+    pusher_steerer, steer, steerer,
+};
+use mobot_core::testing::run_until_ready;
+use mobot_core::units::Seconds;
+use mobot_core::{ArgError, MotionError};
+use pusher_steerer_scene::*;
+
+type Never = core::convert::Infallible;
+
+/// What one run measured.
+#[derive(Clone, Copy, Debug)]
+struct Run {
+    seed: u64,
+    /// The Pusher's start offset from the middle of the face, mm (+ left).
+    offset: f64,
+    /// The Steerer reached the end of its path.
+    finished: bool,
+    /// Box heading at the end, degrees.
+    heading: f64,
+    /// Path direction at the end, degrees.
+    path_dir: f64,
+    /// Largest clockwise (wrong-way) box rotation in the first 20 s, degrees.
+    wrong_way: f64,
+    /// Steerer centre's |cross-track|: max, RMS, mm.
+    steerer_ct: (f64, f64),
+    /// Box centre's |cross-track|: max, RMS, mm.
+    box_ct: (f64, f64),
+    /// The Steerer's own (odometric) largest |cross-track|, mm: its control error, without its
+    /// dead-reckoning drift.
+    believed_ct: f64,
+    /// Simulated seconds.
+    time: f64,
+}
+
+impl Run {
+    fn face_error(&self) -> f64 {
+        wrap(self.heading - self.path_dir).abs()
+    }
+}
+
+/// One Pusher/Steerer run along `path` (for the front robot's centre).
+fn run_path(
+    seed: u64,
+    b: BoxSpec,
+    offset: f64,
+    compliance: Compliance,
+    path: Path,
+    limit: f64,
+) -> Run {
+    let mut pick = Rng::new(seed ^ 0x5_7EE2);
+    let dth = pick.uniform(-1.0, 1.0) as f64;
+    let mut s = scene(seed, b, offset, dth);
+    let sp = SteerParams {
+        start: s.front_start,
+        compliance,
+        ..SteerParams::default()
+    };
+    let done = Rc::new(Cell::new(None));
+    let flag = done.clone();
+    s.run
+        .spawn(s.front, move |r| async move {
+            let steered = steerer(&r, &path, &sp).await?;
+            flag.set(Some(steered.max_cross));
+            Ok::<(), MotionError<Never>>(())
+        })
+        .unwrap();
+    s.run
+        .spawn(s.rear, move |r| async move {
+            let p = PusherParams {
+                seed,
+                ..PusherParams::default()
+            };
+            pusher(&r, &p).await.map(|_| ())
+        })
+        .unwrap();
+    let tr = trace(&mut s, 0.25, limit, |_, _| done.get().is_some());
+    let last = tr.last().unwrap();
+    let end = path.locate(mm(last.boxed));
+    Run {
+        seed,
+        offset: offset * 1000.0,
+        finished: done.get().is_some(),
+        believed_ct: done.get().map_or(f64::NAN, |c| c as f64),
+        heading: last.boxed.theta.to_degrees(),
+        path_dir: path.direction_at(end.along) as f64,
+        wrong_way: tr
+            .iter()
+            .take_while(|x| x.t < 20.0)
+            .map(|x| -x.boxed.theta.to_degrees())
+            .fold(0.0, f64::max),
+        steerer_ct: cross_track(&path, tr.iter().map(|x| mm(x.front))),
+        box_ct: cross_track(&path, tr.iter().map(|x| mm(x.boxed))),
+        time: last.t,
+    }
+}
+
+/// The 90° arc for a front robot starting at `x0` mm on the x axis, heading +x.
+fn arc_path(x0: f64) -> Path {
+    PathBuilder::new([x0, 0.0], 0.0, 100.0)
+        .straight(200.0)
+        .arc(2500.0, 90.0)
+        .straight(1200.0)
+        .path()
+}
+
+fn front_x(b: BoxSpec) -> f64 {
+    (b.depth / 2.0 + R + 0.0005) * 1000.0
+}
+
+/// A seeded poor placement: 50-120 mm off the middle, left on even seeds, right on odd ones.
+fn poor_offset(seed: u64) -> f64 {
+    let mag = Rng::new(seed ^ 0xF_1611).uniform(0.05, 0.12) as f64;
+    if seed % 2 == 0 { mag } else { -mag }
+}
+
+fn print(name: &str, r: &Run, ok: bool) {
+    println!(
+        "{name} seed {:2}: offset {:+5.0} mm -> {} in {:5.1} s, box heading {:6.1}° (path {:5.1}°, \
+         face error {:4.1}°), wrong-way turn {:4.1}°, cross-track steerer max {:5.0} rms {:4.0} mm \
+         (odometry: max {:4.0}), box max {:5.0} rms {:4.0} mm{}",
+        r.seed,
+        r.offset,
+        if r.finished { "end" } else { "no end" },
+        r.time,
+        r.heading,
+        r.path_dir,
+        r.face_error(),
+        r.wrong_way,
+        r.steerer_ct.0,
+        r.steerer_ct.1,
+        r.believed_ct,
+        r.box_ct.0,
+        r.box_ct.1,
+        if ok { "" } else { "  FAIL" }
+    );
+}
+
+const SEEDS: u64 = 20;
+
+#[test]
+fn ninety_degree_arc_recovers_from_a_poor_placement() {
+    let runs = in_parallel(SEEDS, |seed| {
+        let b = BoxSpec::STANDARD;
+        let brake = SteerParams::default().compliance;
+        run_path(
+            seed,
+            b,
+            poor_offset(seed),
+            brake,
+            arc_path(front_x(b)),
+            150.0,
+        )
+    });
+    let ok = |r: &Run| r.finished && r.face_error() <= 10.0;
+    for r in &runs {
+        print("arc", r, ok(r));
+    }
+    let n_ok = runs.iter().filter(|r| ok(r)).count();
+    let left: Vec<&Run> = runs.iter().filter(|r| r.offset > 0.0).collect();
+    let wrong = left.iter().filter(|r| r.wrong_way >= 1.0).count();
+    println!(
+        "90° arc: {n_ok}/{} succeed; Pusher on the left: {wrong}/{} first turn the box the wrong \
+         way (by up to {:.1}°) and recover",
+        runs.len(),
+        left.len(),
+        left.iter().map(|r| r.wrong_way).fold(0.0, f64::max)
+    );
+    // Measured 20/20 (see the module docs); allow one failure.
+    assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
+    // By its own odometry the Steerer tracks the arc as pure pursuit does: it cuts inside a curve
+    // of radius R by L²/2R (L its lookahead), 32 mm here, and by no more.
+    let l = SteerParams::default().lookahead as f64;
+    let cut = l * l / (2.0 * 2500.0);
+    for r in &runs {
+        assert!(
+            (r.believed_ct - cut).abs() <= 3.0,
+            "seed {}: odometric cross-track {:.1} mm, pure pursuit's L²/2R = {cut:.1} mm",
+            r.seed,
+            r.believed_ct
+        );
+    }
+    // Figure 11 (b)-(c): the poor placement does turn the box the wrong way first.
+    assert!(
+        wrong * 2 >= left.len(),
+        "only {wrong}/{} turned the wrong way",
+        left.len()
+    );
+}
+
+#[test]
+fn a_free_rolling_steerer_does_not_steer() {
+    let runs = in_parallel(SEEDS, |seed| {
+        let b = BoxSpec::STANDARD;
+        run_path(seed, b, 0.0, Compliance::Free, arc_path(front_x(b)), 100.0)
+    });
+    let ok = |r: &Run| r.finished && r.face_error() <= 10.0;
+    for r in &runs {
+        print("free", r, ok(r));
+    }
+    let n_ok = runs.iter().filter(|r| ok(r)).count();
+    let mean = runs.iter().map(|r| r.heading).sum::<f64>() / runs.len() as f64;
+    println!(
+        "free compliance: {n_ok}/{} succeed; mean box heading at the end {mean:.1}° (the path \
+         turns 90°)",
+        runs.len()
+    );
+    assert_eq!(n_ok, 0);
+    assert!(mean.abs() < 30.0, "mean heading {mean:.1}°");
+}
+
+/// Seeds of the 15.24 m run: each is 190 simulated seconds, so it runs half the seeds of the
+/// others to keep this file near a minute of wall time.
+const SEEDS_50_FT: u64 = 10;
+
+/// The 15.24 m path.
+fn fifty_feet(x0: f64) -> Path {
+    let pb = PathBuilder::new([x0, 0.0], 0.0, 100.0)
+        .straight(500.0)
+        .arc(3000.0, 60.0)
+        .straight(1500.0)
+        .arc(2500.0, -90.0)
+        .straight(1000.0)
+        .arc(3000.0, 60.0);
+    let so_far = pb.path().length() as f64;
+    pb.straight(15240.0 - so_far).path()
+}
+
+#[test]
+fn fifty_foot_curving_path() {
+    let runs = in_parallel(SEEDS_50_FT, |seed| {
+        let b = BoxSpec::STANDARD;
+        let offset = Rng::new(seed ^ 0x50F7).uniform(-0.05, 0.05) as f64;
+        let path = fifty_feet(front_x(b));
+        assert!((path.length() - 15240.0).abs() < 1.0);
+        let brake = SteerParams::default().compliance;
+        run_path(seed, b, offset, brake, path, 300.0)
+    });
+    let ok = |r: &Run| r.finished && r.face_error() <= 10.0;
+    for r in &runs {
+        print("50 ft", r, ok(r));
+    }
+    let n_ok = runs.iter().filter(|r| ok(r)).count();
+    let worst = |f: fn(&Run) -> f64| runs.iter().map(f).fold(0.0, f64::max);
+    let mean = |f: fn(&Run) -> f64| runs.iter().map(f).sum::<f64>() / runs.len() as f64;
+    println!(
+        "15.24 m: {n_ok}/{} succeed; cross-track, Steerer: max {:.0} mm (worst run), RMS {:.0} mm \
+         mean, by its own odometry max {:.0} mm; box centre: max {:.0} mm, RMS {:.0} mm mean; \
+         time {:.0}-{:.0} s",
+        runs.len(),
+        worst(|r| r.steerer_ct.0),
+        mean(|r| r.steerer_ct.1),
+        worst(|r| r.believed_ct),
+        worst(|r| r.box_ct.0),
+        mean(|r| r.box_ct.1),
+        runs.iter().map(|r| r.time).fold(f64::INFINITY, f64::min),
+        worst(|r| r.time),
+    );
+    assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
+    // Measured: box centre max 515 mm, mean RMS 120 mm (see the module docs).
+    assert!(worst(|r| r.box_ct.0) <= 700.0);
+    assert!(mean(|r| r.box_ct.1) <= 160.0);
+}
+
+#[test]
+fn path_checks_its_points_and_locates_points() {
+    assert_eq!(Path::new(&[[0.0, 0.0]]), Err(PathError::TooFew { len: 1 }));
+    assert_eq!(
+        Path::new(&[[0.0, 0.0], [f32::NAN, 1.0]]),
+        Err(PathError::NotFinite { index: 1 })
+    );
+    assert_eq!(
+        Path::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]),
+        Err(PathError::Repeated { index: 2 })
+    );
+    let many = vec![[0.0f32, 0.0]; 300];
+    assert_eq!(Path::new(&many), Err(PathError::TooMany { len: 300 }));
+    assert_eq!(
+        PathError::NotFinite { index: 3 }.to_string(),
+        "path point 3 has a NaN or infinite coordinate"
+    );
+    // An L: 1000 mm along +x, then 1000 mm along +y.
+    let p = Path::new(&[[0.0, 0.0], [1000.0, 0.0], [1000.0, 1000.0]]).unwrap();
+    assert_eq!(p.length(), 2000.0);
+    let at = p.locate([400.0, 30.0]);
+    assert_eq!((at.segment, at.along, at.cross), (0, 400.0, 30.0));
+    let at = p.locate([1100.0, 500.0]);
+    assert_eq!((at.segment, at.along, at.cross), (1, 1500.0, -100.0));
+    // Past the end, the last segment goes straight on.
+    assert_eq!(p.point_at(2500.0), [1000.0, 1500.0]);
+    assert_eq!(p.direction_at(1500.0), 90.0);
+    assert_eq!(p.reversed().points()[0], [1000.0, 1000.0]);
+}
+
+#[test]
+fn bad_settings_are_errors_naming_them() {
+    let robot = mobot_core::Robot::new(mobot_core::mock::MockBus::new());
+    let path = Path::new(&[[0.0, 0.0], [1000.0, 0.0]]).unwrap();
+    for (bad, name) in [
+        (
+            SteerParams {
+                lookahead: f32::NAN,
+                ..SteerParams::default()
+            },
+            "lookahead",
+        ),
+        (
+            SteerParams {
+                compliance: Compliance::Brake { torque: -1.0 },
+                ..SteerParams::default()
+            },
+            "compliance.torque",
+        ),
+    ] {
+        let mut fut = std::pin::pin!(steer(&robot, &path, &bad));
+        let out = run_until_ready(&robot, fut.as_mut(), Seconds(0.01), 10);
+        assert!(
+            matches!(out, Some(Err(MotionError::Arg(ArgError { name: n, .. }))) if n == name),
+            "{name}: {out:?}"
+        );
+    }
+    let bad = PusherSteererParams {
+        yield_time: -1.0,
+        ..PusherSteererParams::default()
+    };
+    let plan = [path];
+    let mut fut = std::pin::pin!(pusher_steerer(&robot, &plan, Role::Pusher, &bad));
+    let out = run_until_ready(&robot, fut.as_mut(), Seconds(0.01), 10);
+    assert!(
+        matches!(
+            out,
+            Some(Err(MotionError::Arg(ArgError {
+                name: "yield_time",
+                ..
+            })))
+        ),
+        "{out:?}"
+    );
+}
