@@ -11,19 +11,27 @@
 //! smaller of its two surfaces'. Robot and pusher surfaces default to [`GRIPPY`] (μ = 10), which
 //! makes an object's `surface_friction` the robot–object μ_c; a pusher given a lower friction
 //! (e.g. 0 for a frictionless probe) imposes its own.
+//!
+//! [`record`] writes a run as an MCAP file (Foxglove opens it), reads it back, compares two
+//! recordings and draws one.
 
+pub mod builtin;
 pub mod error;
 pub mod friction;
 pub mod load;
+pub mod programs;
+pub mod record;
 pub mod rng;
 pub mod robot;
 pub mod runner;
 pub mod scenario;
+pub mod session;
 pub mod shapes;
 pub mod world;
 
 pub use error::{BlowUp, BlowUpCause, SimError};
 pub use friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams, Support};
+pub use record::{RecordError, RecordStats, Recorder, Recording, RecordingMeta};
 pub use rng::SeededStream;
 pub use robot::{
     ALIGN_TOLERANCE, BumperSwitch, Chassis, EncoderNoise, MotorReading, POWER_ON, RING_SWITCHES,

@@ -41,6 +41,8 @@ pub enum Program {
     Pusher,
     /// The Steerer of section 5.3 (needs `params.path`).
     Steerer,
+    /// Pusher/Steerer with role trading, section 5.3.2 (needs `params.role` and `params.plan`).
+    PusherSteerer,
     /// Does nothing.
     Idle,
 }
@@ -63,6 +65,106 @@ pub struct RobotEntry {
     pub program: Program,
     /// The Steerer's path, mm.
     pub path: Option<Vec<[f64; 2]>>,
+    /// The legs of a Pusher/Steerer plan (`pusher-steerer`), each a path for the centre of the
+    /// robot that steers it, mm.
+    pub plan: Option<Vec<Vec<[f64; 2]>>>,
+    /// Its program's other parameters (`[robot.params]`), each checked to belong to the program.
+    pub params: Params,
+}
+
+/// Which way a push-track slides along the face (`slide = "left"` or `"right"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SlideEntry {
+    /// Toward the robot's left.
+    Left,
+    /// Toward its right.
+    Right,
+}
+
+/// Which role a `pusher-steerer` robot starts in (`role = "pusher"` or `"steerer"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RoleEntry {
+    /// Pushes first; steers legs 1, 3, ...
+    Pusher,
+    /// Steers first: legs 0, 2, ...
+    Steerer,
+}
+
+/// A program's parameters from `[robot.params]`, in the public units. Every key is optional (the
+/// program's defaults fill the rest); a key that the robot's program does not take is an error
+/// ([`Program::params`] lists which it takes).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Params {
+    /// Pushing speed, mm/s.
+    pub vel: Option<f64>,
+    /// Pushing acceleration, mm/s².
+    pub accel: Option<f64>,
+    /// The push's force limit (`'torque`), the robot's torque units.
+    pub torque: Option<f64>,
+    /// Speed of align's approach onto the face, mm/s.
+    pub approach_vel: Option<f64>,
+    /// Align's rotation speed, °/s.
+    pub rotate_vel: Option<f64>,
+    /// Longest approach before align gives up finding a face, mm.
+    pub reach: Option<f64>,
+    /// After align squares up, push along the new heading this far, mm (align only; 0: none).
+    pub push: Option<f64>,
+    /// Push-track's angle between the line of pushing and the face normal, degrees.
+    pub angle: Option<f64>,
+    /// Which way push-track slides along the face.
+    pub slide: Option<SlideEntry>,
+    /// 2Mθ's step along the face, mm.
+    pub step: Option<f64>,
+    /// 2Mθ's `approx=?` tolerance, degrees.
+    pub tolerance: Option<f64>,
+    /// The role a `pusher-steerer` robot starts in.
+    pub role: Option<RoleEntry>,
+}
+
+impl Program {
+    /// Its name in a scenario file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Program::Align => "align",
+            Program::PushTrack => "push-track",
+            Program::TwoMTheta => "two-m-theta",
+            Program::AsyncOnline => "async-online",
+            Program::Pusher => "pusher",
+            Program::Steerer => "steerer",
+            Program::PusherSteerer => "pusher-steerer",
+            Program::Idle => "idle",
+        }
+    }
+
+    /// The `[robot.params]` keys it takes.
+    pub fn params(self) -> &'static [&'static str] {
+        match self {
+            Program::Align => &[
+                "approach_vel",
+                "rotate_vel",
+                "reach",
+                "push",
+                "vel",
+                "torque",
+            ],
+            Program::PushTrack => &[
+                "angle",
+                "slide",
+                "vel",
+                "accel",
+                "torque",
+                "approach_vel",
+                "rotate_vel",
+            ],
+            Program::TwoMTheta => &["vel", "accel", "torque", "step", "tolerance"],
+            Program::Pusher => &["vel", "accel", "torque"],
+            Program::Steerer => &["path"],
+            Program::PusherSteerer => &["role", "plan"],
+            Program::AsyncOnline | Program::Idle => &[],
+        }
+    }
 }
 
 /// An object's shape.
@@ -349,7 +451,7 @@ fn bracket_balance(line: &str) -> i32 {
 
 /// The file as serde reads it: every key known, spans kept for the values that get checked.
 mod raw {
-    use super::{Model, Program, Spanned};
+    use super::{Model, Program, RoleEntry, SlideEntry, Spanned};
     use serde::Deserialize;
 
     #[derive(Deserialize)]
@@ -400,6 +502,19 @@ mod raw {
     #[serde(deny_unknown_fields)]
     pub struct Params {
         pub path: Option<Spanned<Vec<[f64; 2]>>>,
+        pub vel: Option<Spanned<f64>>,
+        pub accel: Option<Spanned<f64>>,
+        pub torque: Option<Spanned<f64>>,
+        pub approach_vel: Option<Spanned<f64>>,
+        pub rotate_vel: Option<Spanned<f64>>,
+        pub reach: Option<Spanned<f64>>,
+        pub push: Option<Spanned<f64>>,
+        pub angle: Option<Spanned<f64>>,
+        pub slide: Option<Spanned<SlideEntry>>,
+        pub step: Option<Spanned<f64>>,
+        pub tolerance: Option<Spanned<f64>>,
+        pub role: Option<Spanned<RoleEntry>>,
+        pub plan: Option<Spanned<Vec<Vec<[f64; 2]>>>>,
     }
 
     #[derive(Deserialize)]
@@ -462,6 +577,30 @@ const MASS: (f64, f64) = (0.001, 10_000.0);
 const SIZE: (f64, f64) = (1.0, 100_000.0);
 /// Longest goal timeout, simulated seconds (a day).
 const MAX_TIMEOUT: f64 = 86_400.0;
+
+/// Program speeds, mm/s: TOMMY's drive tops out well below 2 m/s.
+const MAX_SPEED: f64 = 2000.0;
+/// Program accelerations, mm/s².
+const MAX_ACCEL: f64 = 10_000.0;
+/// Program force limits (`'torque`), in the robot's torque units (its default is 180).
+const MAX_TORQUE: f64 = 1000.0;
+/// Program turning speeds, °/s.
+const MAX_TURN_RATE: f64 = 720.0;
+
+/// The message for a parameter the program does not take.
+fn not_taken(key: &str, program: Program) -> String {
+    match program.params() {
+        [] => format!(
+            "`{key}` is not a parameter of {}: it takes none",
+            program.name()
+        ),
+        takes => format!(
+            "`{key}` is not a parameter of {} (it takes: {})",
+            program.name(),
+            takes.join(", ")
+        ),
+    }
+}
 
 /// Default object-robot friction when a file gives none.
 const DEFAULT_SURFACE_FRICTION: f64 = 0.3;
@@ -664,6 +803,42 @@ impl Check<'_> {
             }
             _ => None,
         };
+        let plan = match (&r.params, program) {
+            (Some(p), Program::PusherSteerer) => {
+                let raw = p.get_ref();
+                let (Some(plan), Some(_)) = (&raw.plan, &raw.role) else {
+                    return self.fail(
+                        p.span(),
+                        "pusher-steerer needs `role = \"pusher\"` or `\"steerer\"` and \
+                         `plan = [[[x, y], ...], ...]` (one path per leg)",
+                    );
+                };
+                let legs = plan.get_ref();
+                if legs.is_empty() {
+                    return self.fail(plan.span(), "the plan needs at least one leg");
+                }
+                let mut out = Vec::new();
+                for leg in legs {
+                    let leg = Spanned::new(plan.span(), leg.clone());
+                    out.push(self.path(&leg, 2)?);
+                }
+                Some(out)
+            }
+            (None, Program::PusherSteerer) => {
+                return self.fail(
+                    r.program.span(),
+                    "pusher-steerer needs `[robot.params]` with `role` and `plan`",
+                );
+            }
+            (Some(p), _) if p.get_ref().plan.is_some() => {
+                return self.fail(p.span(), "`plan` is a parameter of pusher-steerer only");
+            }
+            _ => None,
+        };
+        let params = match &r.params {
+            Some(p) => self.params(p.get_ref(), program)?,
+            None => Params::default(),
+        };
         Ok(RobotEntry {
             name,
             line: self.line(&r.name),
@@ -671,6 +846,51 @@ impl Check<'_> {
             pose,
             program,
             path,
+            plan,
+            params,
+        })
+    }
+
+    /// The numeric and named parameters of `[robot.params]`: each must be one `program` takes,
+    /// and within its range. (`path` is checked by the caller.)
+    fn params(&self, p: &raw::Params, program: Program) -> Result<Params, ScenarioError> {
+        let takes = program.params();
+        let num = |key: &str, v: &Option<Spanned<f64>>, lo: f64, hi: f64, what: &str| match v {
+            None => Ok(None),
+            Some(v) if !takes.contains(&key) => self.fail(v.span(), not_taken(key, program)),
+            Some(v) => self.within(v, lo, hi, what).map(Some),
+        };
+        let slide = match &p.slide {
+            Some(s) if !takes.contains(&"slide") => {
+                return self.fail(s.span(), not_taken("slide", program));
+            }
+            s => s.as_ref().map(|s| *s.get_ref()),
+        };
+        let role = match &p.role {
+            Some(r) if !takes.contains(&"role") => {
+                return self.fail(r.span(), not_taken("role", program));
+            }
+            r => r.as_ref().map(|r| *r.get_ref()),
+        };
+        Ok(Params {
+            vel: num("vel", &p.vel, 1.0, MAX_SPEED, "mm/s")?,
+            accel: num("accel", &p.accel, 1.0, MAX_ACCEL, "mm/s²")?,
+            torque: num(
+                "torque",
+                &p.torque,
+                1.0,
+                MAX_TORQUE,
+                "the robot's torque units",
+            )?,
+            approach_vel: num("approach_vel", &p.approach_vel, 1.0, MAX_SPEED, "mm/s")?,
+            rotate_vel: num("rotate_vel", &p.rotate_vel, 0.1, MAX_TURN_RATE, "°/s")?,
+            reach: num("reach", &p.reach, 1.0, SIZE.1, "millimetres")?,
+            push: num("push", &p.push, 0.0, SIZE.1, "millimetres")?,
+            angle: num("angle", &p.angle, 0.0, 89.0, "degrees off the face normal")?,
+            slide,
+            step: num("step", &p.step, 1.0, SIZE.1, "millimetres")?,
+            tolerance: num("tolerance", &p.tolerance, 0.1, 90.0, "degrees")?,
+            role,
         })
     }
 

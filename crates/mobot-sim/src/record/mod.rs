@@ -1,0 +1,233 @@
+//! The recorder: a run as an MCAP file that opens in Foxglove and that mobot reads back, compares
+//! and draws (section 6.1's "software logic analyzer", kept as a file).
+//!
+//! # What a recording holds
+//!
+//! Every message is JSON (`message_encoding = "json"`) with its JSON Schema embedded
+//! (`schema encoding = "jsonschema"`, [`schema`]):
+//!
+//! | topic | schema | when |
+//! | --- | --- | --- |
+//! | `/scene` | `foxglove.SceneUpdate` | at the start and once per simulated second: floor, walls, objects as outlines, robots as discs with a heading mark, each locked to its body's frame (z = 0) |
+//! | `/tf` | `foxglove.FrameTransforms` | at the scene rate (10 Hz by default): `world` → every object and robot |
+//! | `/log` | `foxglove.Log` | every event: impediments, contact changes, collisions, cache write-outs (a module reset's is a warning), motions, buttons; a blow-up is an error |
+//! | `/events` | `mobot.Event` | the same events, typed |
+//! | `/robot/NAME/sensors` | `mobot.Sensors` | every control tick by default: bumpers, sonar, odometry, motor effort |
+//! | `/robot/NAME/motion` | `mobot.Motion` | a motion's start and end, with how it ended |
+//! | `/robot/NAME/bus` | `mobot.BusStats` | at the scene rate: the write-through cache's counts |
+//! | `/object/NAME/pose` | `mobot.ObjectPose` | at the scene rate: pose, velocity and cumulative rotation (`turned`) |
+//!
+//! Units are the public ones (mm, degrees, seconds) on mobot's channels and metres/radians on
+//! Foxglove's (its 3D panel's). A metadata record named [`METADATA_NAME`] carries the scenario
+//! file's text, the seed and the mobot version, so a recording can be replayed.
+//!
+//! # Pinned format
+//!
+//! The header's library string is [`LIBRARY`] (the `mcap` crate's version is pinned exactly in
+//! the workspace). Chunks are **not compressed**: the `mcap` crate's zstd and lz4 both build C
+//! code, and the project builds without a C toolchain in its dependency tree where it can; JSON
+//! samples are small, and the size per simulated second is measured (see the tests).
+//! Determinism is asserted on decoded messages ([`first_divergence`]), not on file bytes.
+//!
+//! # Nothing lost
+//!
+//! [`Recorder::finish`] ends the file (summary, footer); dropping a recorder without it (an error
+//! returned with `?`, a panic unwinding) finishes it too, after a warning in `/log`. A file cut off
+//! mid-write reads back up to its last complete chunk ([`read_bytes`] reports where it stopped),
+//! and chunks are kept small so that little is lost.
+//!
+//! # Reading, comparing, drawing
+//!
+//! [`read`] / [`read_bytes`] decode every message (chunk CRCs checked); [`first_divergence`]
+//! names the first message at which two recordings differ (topic, time, field, both values);
+//! [`render`] draws a recording as SVG, or PNG with the crate's `png` feature.
+//!
+//! # Cost
+//!
+//! With the default [`RecordOptions`] (sensors every control tick, scene at 10 Hz) two robots
+//! and a box record at about 118 kB per simulated second (sensors are 70 % of it; sampling them
+//! every tenth tick gives about 35 kB/s), and recording adds about 3 % to the wall time of the
+//! built-in `push-straight` (tests/record_cost.rs; 4-7 % on a lighter world).
+
+mod reader;
+mod render;
+pub mod schema;
+mod writer;
+
+use std::fmt;
+use std::path::Path;
+
+pub use reader::{
+    Divergence, RecordedMessage, Recording, Truncation, first_divergence, read, read_bytes,
+};
+pub use render::{RenderOptions, render, render_svg, render_with};
+pub use writer::{RecordOptions, RecordStats, Recorder};
+
+use crate::error::SimError;
+
+/// The name of the metadata record that makes an MCAP file a mobot recording.
+pub const METADATA_NAME: &str = "mobot";
+
+/// The MCAP header's library string: mobot's version and the pinned `mcap` crate's.
+pub const LIBRARY: &str = concat!(
+    "mobot-sim/",
+    env!("CARGO_PKG_VERSION"),
+    "; ",
+    "mcap-rust/0.26.0"
+);
+
+/// The MCAP header's profile (empty: JSON messages follow no ROS profile).
+pub const PROFILE: &str = "";
+
+/// What a recording needs to be replayed: the scenario and how it was run.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct RecordingMeta {
+    /// The scenario's name.
+    pub scenario_name: String,
+    /// The scenario file's text (empty for a world built in code).
+    pub scenario_toml: String,
+    /// The seed the run used.
+    pub seed: u64,
+    /// The mobot version that recorded it.
+    pub mobot_version: String,
+}
+
+/// What went wrong recording, reading or drawing; [`fmt::Display`] names the file.
+#[derive(Debug)]
+pub enum RecordError {
+    /// The file does not exist.
+    Missing {
+        /// The file.
+        file: String,
+    },
+    /// Reading or writing the file failed.
+    Io {
+        /// The file.
+        file: String,
+        /// What failed.
+        source: std::io::Error,
+    },
+    /// The file is not MCAP at all.
+    NotMcap {
+        /// The file.
+        file: String,
+        /// What was found instead.
+        reason: String,
+    },
+    /// An MCAP file, but not a mobot recording (no `mobot` metadata record).
+    ForeignMcap {
+        /// The file.
+        file: String,
+        /// The header's library string: the tool that wrote it.
+        library: String,
+    },
+    /// The file ends before the recording's metadata: nothing of it can be read.
+    Truncated {
+        /// The file.
+        file: String,
+        /// Bytes of intact records at its start.
+        valid_bytes: u64,
+        /// What is cut off.
+        reason: String,
+    },
+    /// An MCAP record or a message is malformed.
+    Corrupt {
+        /// The file.
+        file: String,
+        /// What and where.
+        reason: String,
+    },
+    /// The MCAP writer failed.
+    Mcap {
+        /// The file.
+        file: String,
+        /// The writer's error.
+        source: mcap::McapError,
+    },
+    /// Reading the world to record it failed.
+    Sim(SimError),
+    /// The renderer cannot write this kind of file.
+    UnsupportedFormat {
+        /// The output file.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+impl fmt::Display for RecordError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RecordError::Missing { file } => write!(f, "{file}: no such file"),
+            RecordError::Io { file, source } => write!(f, "{file}: {source}"),
+            RecordError::NotMcap { file, reason } => {
+                write!(f, "{file}: not an MCAP file ({reason})")
+            }
+            RecordError::ForeignMcap { file, library } => write!(
+                f,
+                "{file}: an MCAP file without mobot metadata, not a mobot recording (written by `{library}`)"
+            ),
+            RecordError::Truncated {
+                file,
+                valid_bytes,
+                reason,
+            } => write!(
+                f,
+                "{file}: truncated after {valid_bytes} bytes, before the recording's metadata ({reason})"
+            ),
+            RecordError::Corrupt { file, reason } => {
+                write!(f, "{file}: corrupt recording: {reason}")
+            }
+            RecordError::Mcap { file, source } => write!(f, "{file}: MCAP writer: {source}"),
+            RecordError::Sim(e) => write!(f, "recording the world: {e}"),
+            RecordError::UnsupportedFormat { file, reason } => write!(f, "{file}: {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for RecordError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RecordError::Io { source, .. } => Some(source),
+            RecordError::Mcap { source, .. } => Some(source),
+            RecordError::Sim(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<SimError> for RecordError {
+    fn from(e: SimError) -> Self {
+        RecordError::Sim(e)
+    }
+}
+
+fn io_error(path: &Path, source: std::io::Error) -> RecordError {
+    let file = path.display().to_string();
+    if source.kind() == std::io::ErrorKind::NotFound {
+        RecordError::Missing { file }
+    } else {
+        RecordError::Io { file, source }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_library_string_names_the_pinned_mcap_crate() {
+        // A bump of the `mcap` crate must update LIBRARY (and be a conscious format change).
+        assert!(LIBRARY.ends_with(mcap::LIBRARY_IDENTIFIER), "{LIBRARY}");
+        assert!(LIBRARY.starts_with(concat!("mobot-sim/", env!("CARGO_PKG_VERSION"))));
+    }
+
+    #[test]
+    fn every_schema_is_json_with_its_name_as_title() {
+        for (name, text) in schema::all() {
+            let v: serde_json::Value = serde_json::from_str(text).unwrap();
+            assert_eq!(v["title"], *name);
+            assert_eq!(v["type"], "object");
+        }
+    }
+}

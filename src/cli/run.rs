@@ -1,0 +1,269 @@
+//! `mobot run SCENARIO|FILE.toml`: load, run to the goal (or the timeout, or the programs' end),
+//! optionally record and draw, and report. Ctrl-C stops the run at the next tick, finishes the
+//! recording, and still reports.
+
+use std::io::Cursor;
+use std::ops::ControlFlow;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use clap::Args;
+
+use mobot_sim::record::{self, RecordError, Recorder, RecordingMeta};
+use mobot_sim::runner::Runner;
+use mobot_sim::session::{GoalStatus, Reason, Session, Summary};
+
+use super::progress::Progress;
+use super::render::bad_input;
+use super::{Failure, json};
+
+/// The arguments of `mobot run`.
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// A built-in scenario's name (see `mobot scenarios`) or a scenario file (.toml).
+    pub scenario: String,
+    /// Seed every random stream with N instead of the file's `seed`.
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Record the run as MCAP (opens in Foxglove; `mobot replay --verify` checks it).
+    #[arg(long, value_name = "OUT.mcap")]
+    pub record: Option<PathBuf>,
+    /// Draw a picture of the run.
+    #[arg(long, value_name = "OUT.svg")]
+    pub picture: Option<PathBuf>,
+    /// Simulated seconds allowed, instead of the goal's `timeout`.
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    pub timeout: Option<f64>,
+    /// Print the summary as one JSON object (and no progress bar).
+    #[arg(long)]
+    pub json: bool,
+    /// No progress bar and no summary: the exit status tells.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+fn positive_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        Ok(t) => Err(format!("must be a positive number of seconds, got {t}")),
+        Err(e) => Err(format!("not a number of seconds: {e}")),
+    }
+}
+
+/// Where the run is being recorded.
+enum Sink<'m> {
+    File(Recorder<std::io::BufWriter<std::fs::File>>),
+    Memory(Recorder<&'m mut Cursor<Vec<u8>>>),
+}
+
+impl Sink<'_> {
+    fn record_tick(&mut self, runner: &Runner) -> Result<(), RecordError> {
+        match self {
+            Sink::File(r) => r.record_tick(runner),
+            Sink::Memory(r) => r.record_tick(runner),
+        }
+    }
+
+    fn record_error(
+        &mut self,
+        runner: &Runner,
+        e: &mobot_sim::SimError,
+    ) -> Result<(), RecordError> {
+        match self {
+            Sink::File(r) => r.record_error(runner, e),
+            Sink::Memory(r) => r.record_error(runner, e),
+        }
+    }
+
+    fn finish(self) -> Result<(), RecordError> {
+        match self {
+            Sink::File(r) => r.finish().map(|_| ()),
+            Sink::Memory(r) => r.finish().map(|_| ()),
+        }
+    }
+}
+
+/// What a recording needs to be replayed.
+pub fn meta(session: &Session) -> RecordingMeta {
+    RecordingMeta {
+        scenario_name: session.scenario().name.clone(),
+        scenario_toml: session.source().text.clone(),
+        seed: session.seed(),
+        mobot_version: env!("CARGO_PKG_VERSION").to_string(),
+    }
+}
+
+/// `mobot run`.
+pub fn run(args: &RunArgs) -> Result<(), Failure> {
+    if let Some(p) = &args.picture {
+        check_extension(p, &["svg", "png"], "--picture")?;
+    }
+    let mut session =
+        Session::open(&args.scenario, args.seed).map_err(|e| Failure::BadInput(e.to_string()))?;
+    if let Some(t) = args.timeout {
+        session
+            .set_timeout(t)
+            .map_err(|e| Failure::BadInput(e.to_string()))?;
+    }
+    let meta = meta(&session);
+    let mut memory = Cursor::new(Vec::new());
+    let mut sink = match (&args.record, &args.picture) {
+        (Some(path), _) => Some(Sink::File(
+            Recorder::create(path, &meta, session.runner()).map_err(bad_input)?,
+        )),
+        (None, Some(_)) => Some(Sink::Memory(
+            Recorder::new(&mut memory, &meta, session.runner()).map_err(bad_input)?,
+        )),
+        (None, None) => None,
+    };
+
+    let interrupted = Arc::new(AtomicBool::new(false));
+    {
+        let flag = interrupted.clone();
+        // A second handler cannot be installed (only in tests that call this twice): then
+        // Ctrl-C keeps its default, which ends the process.
+        let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+    }
+    let progress = Progress::new(&session, !(args.quiet || args.json));
+    let mut record_failed = None;
+    let result = session.run_with(|s| {
+        if let Some(sink) = &mut sink {
+            if let Err(e) = sink.record_tick(s.runner()) {
+                record_failed = Some(e);
+                return ControlFlow::Break(());
+            }
+        }
+        progress.tick(s);
+        if interrupted.load(Ordering::SeqCst) {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    });
+    progress.finish();
+    if let (Err(e), Some(sink)) = (&result, &mut sink) {
+        // The file says why it ends; a failure to say so is secondary to the run's.
+        let _ = sink.record_error(session.runner(), e);
+    }
+    let finished = sink.map(Sink::finish);
+    let summary = result.map_err(|e| {
+        Failure::Failed(Some(format!(
+            "error: the simulation failed at {:.3} s: {e}",
+            session.time()
+        )))
+    })?;
+    if let Some(e) = record_failed {
+        return Err(Failure::Failed(Some(format!(
+            "error: recording failed: {e}"
+        ))));
+    }
+    if let Some(Err(e)) = finished {
+        return Err(Failure::Failed(Some(format!(
+            "error: recording failed: {e}"
+        ))));
+    }
+    if let Some(picture) = &args.picture {
+        let rec = match &args.record {
+            Some(path) => record::read(path),
+            None => record::read_bytes(memory.get_ref()),
+        }
+        .map_err(bad_input)?;
+        record::render(&rec, picture).map_err(bad_input)?;
+    }
+
+    if args.json {
+        println!("{}", json::summary(&summary));
+    } else if !args.quiet {
+        print_summary(&summary);
+        if let Some(p) = &args.record {
+            println!("recorded {}", p.display());
+        }
+        if let Some(p) = &args.picture {
+            println!("drew {}", p.display());
+        }
+    }
+    match summary.reason {
+        Reason::Interrupted if !summary.success => Err(Failure::Interrupted),
+        _ if summary.success => Ok(()),
+        _ => Err(Failure::Failed(None)),
+    }
+}
+
+/// `path` must end in one of `exts`.
+pub fn check_extension(path: &Path, exts: &[&str], flag: &str) -> Result<(), Failure> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext {
+        Some(e) if exts.contains(&e.as_str()) => Ok(()),
+        _ => Err(Failure::BadInput(format!(
+            "{flag} {}: the file name must end in .{}",
+            path.display(),
+            exts.join(" or .")
+        ))),
+    }
+}
+
+/// The human-readable summary (a closed stdout, e.g. `| head`, is not an error worth a panic).
+fn print_summary(s: &Summary) {
+    let mut out = std::io::stdout().lock();
+    let _ = write_summary(&mut out, s);
+}
+
+fn write_summary(out: &mut impl std::io::Write, s: &Summary) -> std::io::Result<()> {
+    let verdict = match (s.success, s.reason) {
+        (true, _) => "goal met".to_string(),
+        (false, Reason::Timeout) => "goal NOT met: time is up".to_string(),
+        (false, Reason::Strayed) => "goal NOT met: the object left the path".to_string(),
+        (false, Reason::Finished) => "goal NOT met: every program ended".to_string(),
+        (false, Reason::Interrupted) => "stopped by Ctrl-C".to_string(),
+        (false, Reason::Until) => "goal NOT met".to_string(),
+    };
+    writeln!(
+        out,
+        "{} (seed {}): {verdict} [{}] at {:.1} s simulated in {:.2} s wall, {:.0}x real time, {} ticks",
+        s.scenario, s.seed, s.reason, s.sim_time_s, s.wall_time_s, s.realtime_factor, s.ticks
+    )?;
+    if let Some(g) = &s.goal {
+        writeln!(out, "  goal: {}", goal_text(g))?;
+    }
+    for o in &s.objects {
+        writeln!(
+            out,
+            "  {}: moved {:.0} mm, turned {:+.1}°, now at ({:.0}, {:.0}) mm heading {:.1}°",
+            o.name, o.distance, o.turned, o.pose[0], o.pose[1], o.pose[2]
+        )?;
+    }
+    for r in &s.robots {
+        writeln!(
+            out,
+            "  {}: {} impediments; bus {} writes sent, {} skipped by the cache, {} reads",
+            r.name, r.impediments, r.bus.writes_sent, r.bus.writes_skipped, r.bus.reads
+        )?;
+    }
+    let events: Vec<String> = s.events.iter().map(|(k, n)| format!("{k} {n}")).collect();
+    writeln!(out, "  events: {}", events.join(", "))?;
+    Ok(())
+}
+
+fn goal_text(g: &GoalStatus) -> String {
+    let mut parts = Vec::new();
+    if let Some((t, need)) = g.turned {
+        parts.push(format!("{} turned {t:.1}° of {need:.0}°", g.object));
+    }
+    if let Some((d, tol)) = g.reach {
+        parts.push(format!(
+            "{} is {d:.0} mm from the target (within {tol:.0} mm)",
+            g.object
+        ));
+    }
+    if let Some(f) = g.follow {
+        parts.push(format!(
+            "{} strayed at most {:.0} mm from the path (within {:.0} mm), {:.0} mm from its end",
+            g.object, f.worst, f.tolerance, f.to_end
+        ));
+    }
+    parts.join("; ")
+}
