@@ -1,0 +1,680 @@
+//! The world as Python sees it: `mobot.World`, and the state that stays on its thread.
+
+use std::cell::RefCell;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::sync::Arc;
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use mobot_circuits::BumperLayout;
+use mobot_core::Robot as CoreRobot;
+use mobot_sim::runner::{RobotId, Runner};
+use mobot_sim::scenario::Model;
+use mobot_sim::{BodyId, BodyKind, ObjectSpec, Shape, SimBus, WallSpec, WorldConfig};
+
+use crate::errors::{invalid, mobot_error, sim_error, simulation_error, unknown};
+use crate::hub::{AnyBox, Hub, Msg, Op, Reply, current_task, rpc};
+use crate::object::Object;
+use crate::robot::Robot;
+use crate::sched::{self, Sched};
+use crate::units::{check_finite, mm, pose_from};
+
+/// One robot, as the world keeps it.
+pub(crate) struct RobotRec {
+    pub(crate) name: String,
+    pub(crate) body: BodyId,
+    pub(crate) core: Rc<CoreRobot<SimBus>>,
+    pub(crate) bus: SimBus,
+    pub(crate) layout: BumperLayout,
+    /// `r.impediment_handler`.
+    pub(crate) handler: Option<Py<PyAny>>,
+    /// `r.set_button_action(i, thunk)`, by button.
+    pub(crate) buttons: Vec<(u8, Py<PyAny>)>,
+    /// Presses not yet seen by a tick (bit i = button i).
+    pub(crate) presses: u32,
+}
+
+/// One object.
+pub(crate) struct ObjRec {
+    pub(crate) name: String,
+    pub(crate) body: BodyId,
+}
+
+/// Everything of a world that is not Python: the runner and what the binding adds.
+pub(crate) struct Sim {
+    pub(crate) runner: Runner,
+    pub(crate) robots: Vec<RobotRec>,
+    pub(crate) objects: Vec<ObjRec>,
+    pub(crate) floor_friction: f64,
+    /// `r.spawn(fn)` outside a run: started with the next run.
+    pub(crate) pending: Vec<(usize, Py<PyAny>)>,
+}
+
+impl Sim {
+    fn adopt_robot(&mut self, name: String, id: RobotId) -> PyResult<()> {
+        let core = self
+            .runner
+            .core(id)
+            .map_err(|e| Python::attach(|py| sim_error(py, e)))?
+            .clone();
+        let body = self
+            .runner
+            .body(id)
+            .map_err(|e| Python::attach(|py| sim_error(py, e)))?;
+        let bus = core.with_bus(|b| b.inner().clone());
+        let layout = core.with_bus(|b| BumperLayout::of(&*b));
+        self.robots.push(RobotRec {
+            name,
+            body,
+            core,
+            bus,
+            layout,
+            handler: None,
+            buttons: Vec::new(),
+            presses: 0,
+        });
+        Ok(())
+    }
+
+    /// The robot called `name`.
+    pub(crate) fn robot_index(&self, py: Python<'_>, name: &str) -> PyResult<usize> {
+        self.robots
+            .iter()
+            .position(|r| r.name == name)
+            .ok_or_else(|| unknown(py, "robot", name))
+    }
+
+    /// The object called `name`.
+    pub(crate) fn object_index(&self, py: Python<'_>, name: &str) -> PyResult<usize> {
+        self.objects
+            .iter()
+            .position(|o| o.name == name)
+            .ok_or_else(|| unknown(py, "object", name))
+    }
+
+    /// Ground truth pose of `body` in mm, mm, degrees.
+    pub(crate) fn pose_mm(&self, py: Python<'_>, body: BodyId) -> PyResult<(f64, f64, f64)> {
+        let p = self
+            .runner
+            .world()
+            .pose(body)
+            .map_err(|e| sim_error(py, e))?;
+        Ok((p.x * 1000.0, p.y * 1000.0, p.theta.to_degrees()))
+    }
+
+    /// One control tick of the world (no program runs).
+    pub(crate) fn tick(&mut self, py: Python<'_>) -> PyResult<()> {
+        self.runner.tick().map_err(|e| sim_error(py, e))
+    }
+
+    /// Simulated seconds.
+    pub(crate) fn time(&self) -> f64 {
+        self.runner.world().time()
+    }
+}
+
+/// The world's state on its own thread (never shared with another thread).
+#[pyclass(unsendable, module = "mobot._mobot")]
+pub struct WorldCore {
+    pub(crate) sim: RefCell<Sim>,
+    pub(crate) sched: RefCell<Option<Sched>>,
+}
+
+/// A shareable handle on a world: usable from the world's thread directly and from its programs'
+/// threads through the hub.
+pub(crate) struct Handle {
+    pub(crate) core: Py<WorldCore>,
+    pub(crate) hub: Arc<Hub>,
+}
+
+impl Handle {
+    /// Another handle on the same world.
+    pub(crate) fn clone_ref(&self, py: Python<'_>) -> Handle {
+        Handle {
+            core: self.core.clone_ref(py),
+            hub: self.hub.clone(),
+        }
+    }
+
+    /// Whether this thread owns the world.
+    pub(crate) fn on_owner(&self) -> bool {
+        std::thread::current().id() == self.hub.owner
+    }
+
+    /// Runs `f` on the world: here if this thread owns it, else on the owner through the hub
+    /// (this thread must then be one of the world's programs).
+    pub(crate) fn exec<R, F>(&self, py: Python<'_>, f: F) -> PyResult<R>
+    where
+        R: Send + 'static,
+        F: for<'py> FnOnce(Python<'py>, &WorldCore) -> PyResult<R> + Send + 'static,
+    {
+        if self.on_owner() {
+            let core = self.core.bind(py).borrow();
+            return f(py, &core);
+        }
+        match current_task() {
+            Some(ctx) if Arc::ptr_eq(&ctx.hub, &self.hub) => {
+                let op: Op = Box::new(move |py, w| f(py, w).map(|r| Box::new(r) as AnyBox));
+                match rpc(py, &ctx, Msg::Op(op)) {
+                    Reply::Value(Ok(b)) => b
+                        .downcast::<R>()
+                        .map(|b| *b)
+                        .map_err(|_| simulation_error(py, "a world call answered the wrong type")),
+                    Reply::Value(Err(e)) | Reply::Outcome(Err(e)) => Err(e),
+                    Reply::Cancel => Err(crate::errors::cancelled(py)),
+                    _ => Err(simulation_error(py, "unexpected answer from the world's thread")),
+                }
+            }
+            Some(_) => Err(simulation_error(
+                py,
+                "this program belongs to another world than the one it used",
+            )),
+            None => Err(simulation_error(
+                py,
+                "a world can be used only from the thread that made it and from its programs",
+            )),
+        }
+    }
+}
+
+/// A simulated floor with robots, objects and walls (API.md: `mobot.World`).
+#[pyclass(module = "mobot._mobot", frozen)]
+pub struct World {
+    pub(crate) h: Handle,
+}
+
+fn model_spec(py: Python<'_>, model: &str) -> PyResult<mobot_sim::RobotSpec> {
+    let m = match model {
+        "tommy" => Model::Tommy,
+        "lily" => Model::Lily,
+        "camel" => Model::Camel,
+        "pusher" => Model::Pusher,
+        _ => {
+            return Err(invalid(
+                py,
+                "model",
+                format!("unknown model {model:?} (expected \"tommy\", \"lily\", \"camel\" or \"pusher\")"),
+            ));
+        }
+    };
+    Ok(mobot_sim::load::preset(m))
+}
+
+impl World {
+    fn from_scenario(
+        py: Python<'_>,
+        scenario: &mobot_sim::scenario::Scenario,
+        seed: Option<u64>,
+        arg: &str,
+    ) -> PyResult<World> {
+        let loaded =
+            mobot_sim::load::load(scenario, seed).map_err(|e| invalid(py, arg, e.to_string()))?;
+        let names: Vec<String> = loaded.robots.iter().map(|r| r.name.clone()).collect();
+        let runner = Runner::from_loaded(loaded).map_err(|e| sim_error(py, e))?;
+        let mut sim = Sim {
+            runner,
+            robots: Vec::new(),
+            objects: Vec::new(),
+            floor_friction: scenario.world.floor_friction,
+            pending: Vec::new(),
+        };
+        for (i, name) in names.into_iter().enumerate() {
+            sim.adopt_robot(name, RobotId(i))?;
+        }
+        let world = sim.runner.world();
+        let objects: Vec<ObjRec> = world
+            .body_ids()
+            .filter(|&b| world.kind(b).ok() == Some(BodyKind::Object))
+            .map(|body| ObjRec {
+                name: world.name(body).unwrap_or("?").to_string(),
+                body,
+            })
+            .collect();
+        sim.objects = objects;
+        World::from_runner(py, sim)
+    }
+
+    fn from_runner(py: Python<'_>, sim: Sim) -> PyResult<World> {
+        let core = Py::new(
+            py,
+            WorldCore {
+                sim: RefCell::new(sim),
+                sched: RefCell::new(None),
+            },
+        )?;
+        Ok(World {
+            h: Handle {
+                core,
+                hub: Hub::new(std::thread::current().id()),
+            },
+        })
+    }
+
+    fn robot_handle(&self, py: Python<'_>, index: usize, name: String) -> Robot {
+        Robot {
+            h: self.h.clone_ref(py),
+            index,
+            name,
+        }
+    }
+}
+
+#[pymethods]
+impl World {
+    /// An empty floor.
+    #[new]
+    #[pyo3(signature = (*, seed = 0, physics_hz = 1000.0, control_hz = 100.0, floor_friction = 0.5))]
+    fn new(
+        py: Python<'_>,
+        seed: u64,
+        physics_hz: f64,
+        control_hz: f64,
+        floor_friction: f64,
+    ) -> PyResult<World> {
+        check_finite(py, "physics_hz", physics_hz)?;
+        check_finite(py, "control_hz", control_hz)?;
+        if physics_hz <= 0.0 {
+            return Err(invalid(py, "physics_hz", format!("must be positive, got {physics_hz}")));
+        }
+        if control_hz <= 0.0 {
+            return Err(invalid(py, "control_hz", format!("must be positive, got {control_hz}")));
+        }
+        check_finite(py, "floor_friction", floor_friction)?;
+        if floor_friction < 0.0 {
+            return Err(invalid(
+                py,
+                "floor_friction",
+                format!("must be zero or more, got {floor_friction}"),
+            ));
+        }
+        let config = WorldConfig {
+            physics_hz,
+            seed,
+            ..WorldConfig::default()
+        };
+        let world = mobot_sim::World::new(config).map_err(|e| sim_error(py, e))?;
+        let runner = Runner::new(world, control_hz).map_err(|e| sim_error(py, e))?;
+        World::from_runner(
+            py,
+            Sim {
+                runner,
+                robots: Vec::new(),
+                objects: Vec::new(),
+                floor_friction,
+                pending: Vec::new(),
+            },
+        )
+    }
+
+    /// A world from a scenario file (API.md's TOML); `seed` overrides the file's. The robots'
+    /// built-in programs are not started: give `run` programs of your own.
+    #[staticmethod]
+    #[pyo3(signature = (path, seed = None))]
+    fn load(py: Python<'_>, path: PathBuf, seed: Option<u64>) -> PyResult<World> {
+        let scenario = mobot_sim::scenario::load(&path)
+            .map_err(|e| invalid(py, "path", e.to_string()))?;
+        World::from_scenario(py, &scenario, seed, "path")
+    }
+
+    /// The built-in scenario `name` (see `mobot.scenarios()`); `seed` overrides its own. Its
+    /// robots' built-in programs are not started: give `run` programs of your own.
+    #[staticmethod]
+    #[pyo3(signature = (name, seed = None))]
+    fn scenario(py: Python<'_>, name: &str, seed: Option<u64>) -> PyResult<World> {
+        let b = mobot_sim::builtin::builtin(name).ok_or_else(|| {
+            invalid(
+                py,
+                "name",
+                format!(
+                    "no built-in scenario is named {name:?} (built-ins: {})",
+                    mobot_sim::builtin::names()
+                ),
+            )
+        })?;
+        let scenario = mobot_sim::scenario::parse(&format!("builtin:{}", b.name), b.toml)
+            .map_err(|e| invalid(py, "name", e.to_string()))?;
+        World::from_scenario(py, &scenario, seed, "name")
+    }
+
+    /// Adds a robot of `model` ("tommy", "lily", "camel", "pusher") at (x, y) mm facing
+    /// `heading` degrees.
+    #[pyo3(signature = (name, *, model = "tommy", x = 0.0, y = 0.0, heading = 0.0))]
+    fn add_robot(
+        &self,
+        py: Python<'_>,
+        name: String,
+        model: &str,
+        x: f64,
+        y: f64,
+        heading: f64,
+    ) -> PyResult<Robot> {
+        let spec = model_spec(py, model)?;
+        let pose = pose_from(py, x, y, heading)?;
+        let n = name.clone();
+        let index = self.h.exec(py, move |py, w| {
+            if w.sched.borrow().is_some() {
+                return Err(mobot_error(py, "robots cannot be added during a run"));
+            }
+            let mut sim = w.sim.borrow_mut();
+            let id = sim
+                .runner
+                .add_robot(&n, &spec, pose)
+                .map_err(|e| sim_error(py, e))?;
+            sim.adopt_robot(n, id)?;
+            Ok(sim.robots.len() - 1)
+        })?;
+        Ok(self.robot_handle(py, index, name))
+    }
+
+    /// Adds a piece of furniture. Shapes: "box" (`width`, `depth` mm), "couch",
+    /// "file-cabinet", "polygon" (`points` in mm, in the object's frame). `friction` is the
+    /// object–floor μ (the world's `floor_friction` if not given), `surface_friction` the
+    /// object–robot μ, `cof` the centre of friction's offset from the centroid (mm).
+    #[pyo3(signature = (name, *, shape = "box", x = 0.0, y = 0.0, heading = 0.0, mass = 10.0,
+        friction = None, surface_friction = 0.3, cof = None, width = None, depth = None,
+        points = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn add_object(
+        &self,
+        py: Python<'_>,
+        name: String,
+        shape: &str,
+        x: f64,
+        y: f64,
+        heading: f64,
+        mass: f64,
+        friction: Option<f64>,
+        surface_friction: f64,
+        cof: Option<(f64, f64)>,
+        width: Option<f64>,
+        depth: Option<f64>,
+        points: Option<Vec<(f64, f64)>>,
+    ) -> PyResult<Object> {
+        let sized = |what: &str| -> PyResult<()> {
+            if width.is_some() || depth.is_some() {
+                return Err(invalid(py, "width", format!("a {what} has a fixed size")));
+            }
+            Ok(())
+        };
+        let shape = match shape {
+            "box" => {
+                let w = width.ok_or_else(|| invalid(py, "width", "a box needs width= (mm)"))?;
+                let d = depth.ok_or_else(|| invalid(py, "depth", "a box needs depth= (mm)"))?;
+                for (n, v) in [("width", w), ("depth", d)] {
+                    check_finite(py, n, v)?;
+                    if v <= 0.0 {
+                        return Err(invalid(py, n, format!("must be positive, got {v}")));
+                    }
+                }
+                Shape::Box {
+                    width: mm(w),
+                    depth: mm(d),
+                }
+            }
+            "couch" => {
+                sized("couch")?;
+                Shape::Couch
+            }
+            "file-cabinet" => {
+                sized("file cabinet")?;
+                Shape::FileCabinet
+            }
+            "polygon" => {
+                let pts = points
+                    .as_ref()
+                    .ok_or_else(|| invalid(py, "points", "a polygon needs points=[(x, y), ...]"))?;
+                for &(px, py_) in pts {
+                    check_finite(py, "points", px)?;
+                    check_finite(py, "points", py_)?;
+                }
+                Shape::Polygon {
+                    points: pts.iter().map(|&(a, b)| [mm(a), mm(b)]).collect(),
+                }
+            }
+            other => {
+                return Err(invalid(
+                    py,
+                    "shape",
+                    format!("unknown shape {other:?} (expected \"box\", \"couch\", \"file-cabinet\" or \"polygon\")"),
+                ));
+            }
+        };
+        if points.is_some() && !matches!(shape, Shape::Polygon { .. }) {
+            return Err(invalid(py, "points", "only a polygon takes points="));
+        }
+        check_finite(py, "mass", mass)?;
+        if mass <= 0.0 {
+            return Err(invalid(py, "mass", format!("must be positive, got {mass}")));
+        }
+        check_finite(py, "surface_friction", surface_friction)?;
+        let cof = cof.unwrap_or((0.0, 0.0));
+        check_finite(py, "cof", cof.0)?;
+        check_finite(py, "cof", cof.1)?;
+        if let Some(f) = friction {
+            check_finite(py, "friction", f)?;
+        }
+        let pose = pose_from(py, x, y, heading)?;
+        let n = name.clone();
+        let index = self.h.exec(py, move |py, w| {
+            let mut sim = w.sim.borrow_mut();
+            let mut spec = ObjectSpec::new(shape, mass);
+            spec.floor_friction = friction.unwrap_or(sim.floor_friction);
+            spec.surface_friction = surface_friction;
+            spec.cof_offset = [mm(cof.0), mm(cof.1)];
+            let body = sim
+                .runner
+                .world_mut()
+                .add_object(&n, &spec, pose)
+                .map_err(|e| match e {
+                    mobot_sim::SimError::InvalidArgument { what, reason } => {
+                        let arg = match what {
+                            "floor_friction" => "friction",
+                            "cof_offset" => "cof",
+                            other => other,
+                        };
+                        invalid(py, arg, reason)
+                    }
+                    e => sim_error(py, e),
+                })?;
+            sim.objects.push(ObjRec { name: n, body });
+            Ok(sim.objects.len() - 1)
+        })?;
+        Ok(Object {
+            h: self.h.clone_ref(py),
+            index,
+            name,
+        })
+    }
+
+    /// Adds a fixed wall from `start` to `end` (mm) of `thickness` mm.
+    #[pyo3(signature = (name, *, start, end, thickness = 100.0))]
+    fn add_wall(
+        &self,
+        py: Python<'_>,
+        name: String,
+        start: (f64, f64),
+        end: (f64, f64),
+        thickness: f64,
+    ) -> PyResult<()> {
+        for (n, v) in [
+            ("start", start.0),
+            ("start", start.1),
+            ("end", end.0),
+            ("end", end.1),
+            ("thickness", thickness),
+        ] {
+            check_finite(py, n, v)?;
+        }
+        self.h.exec(py, move |py, w| {
+            let spec = WallSpec {
+                start: [mm(start.0), mm(start.1)],
+                end: [mm(end.0), mm(end.1)],
+                thickness: mm(thickness),
+                friction: 0.5,
+            };
+            w.sim
+                .borrow_mut()
+                .runner
+                .world_mut()
+                .add_wall(&name, &spec)
+                .map_err(|e| sim_error(py, e))?;
+            Ok(())
+        })
+    }
+
+    /// The robots, in insertion order.
+    #[getter]
+    fn robots(&self, py: Python<'_>) -> PyResult<Vec<Robot>> {
+        let names = self.h.exec(py, |_, w| {
+            Ok(w.sim.borrow().robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>())
+        })?;
+        Ok(names
+            .into_iter()
+            .enumerate()
+            .map(|(i, n)| self.robot_handle(py, i, n))
+            .collect())
+    }
+
+    /// The objects, in insertion order.
+    #[getter]
+    fn objects(&self, py: Python<'_>) -> PyResult<Vec<Object>> {
+        let names = self.h.exec(py, |_, w| {
+            Ok(w.sim.borrow().objects.iter().map(|o| o.name.clone()).collect::<Vec<_>>())
+        })?;
+        Ok(names
+            .into_iter()
+            .enumerate()
+            .map(|(index, name)| Object {
+                h: self.h.clone_ref(py),
+                index,
+                name,
+            })
+            .collect())
+    }
+
+    /// The robot called `name` (`KeyError` if none).
+    fn robot(&self, py: Python<'_>, name: String) -> PyResult<Robot> {
+        let n = name.clone();
+        let index = self.h.exec(py, move |py, w| w.sim.borrow().robot_index(py, &n))?;
+        Ok(self.robot_handle(py, index, name))
+    }
+
+    /// The object called `name` (`KeyError` if none).
+    fn object(&self, py: Python<'_>, name: String) -> PyResult<Object> {
+        let n = name.clone();
+        let index = self.h.exec(py, move |py, w| w.sim.borrow().object_index(py, &n))?;
+        Ok(Object {
+            h: self.h.clone_ref(py),
+            index,
+            name,
+        })
+    }
+
+    /// Simulated seconds since the world began.
+    #[getter]
+    fn time(&self, py: Python<'_>) -> PyResult<f64> {
+        self.h.exec(py, |_, w| Ok(w.sim.borrow().time()))
+    }
+
+    /// Fault injection (footnote 10): `module` of robot `robot` resets and forgets its
+    /// parameters. The only module with parameters is "wheelbase".
+    fn reset_module(&self, py: Python<'_>, robot: String, module: String) -> PyResult<()> {
+        if module != "wheelbase" {
+            return Err(invalid(
+                py,
+                "module",
+                format!("unknown module {module:?} (the modules with parameters: \"wheelbase\")"),
+            ));
+        }
+        self.h.exec(py, move |py, w| {
+            let sim = w.sim.borrow();
+            let i = sim.robot_index(py, &robot)?;
+            sim.robots[i].bus.inject_module_reset();
+            Ok(())
+        })
+    }
+
+    /// Advances `n` control ticks by hand; no program runs.
+    #[pyo3(signature = (n = 1))]
+    fn step(&self, py: Python<'_>, n: u64) -> PyResult<()> {
+        if !self.h.on_owner() {
+            return Err(mobot_error(py, "step() is for the world's own thread, not a program"));
+        }
+        let core = self.h.core.bind(py).borrow();
+        if core.sched.borrow().is_some() {
+            return Err(mobot_error(py, "step() cannot be called during a run"));
+        }
+        for _ in 0..n {
+            core.sim.borrow_mut().tick(py)?;
+            py.check_signals()?;
+        }
+        Ok(())
+    }
+
+    /// Runs one program per robot, concurrently and in lockstep, until every task ends
+    /// ("finished"), `until(world)` is true ("until") or `timeout` simulated seconds pass
+    /// ("timeout"). Keys are robot names or robots; values are `program(robot)`.
+    #[pyo3(signature = (programs, *, until = None, timeout = None, record = None))]
+    fn run(
+        slf: &Bound<'_, World>,
+        py: Python<'_>,
+        programs: &Bound<'_, PyDict>,
+        until: Option<Py<PyAny>>,
+        timeout: Option<f64>,
+        record: Option<PathBuf>,
+    ) -> PyResult<Py<crate::result::RunResult>> {
+        if let Some(t) = timeout {
+            check_finite(py, "timeout", t)?;
+            if t < 0.0 {
+                return Err(invalid(py, "timeout", format!("must be zero or more, got {t}")));
+            }
+        }
+        let world = slf.get();
+        if !world.h.on_owner() {
+            return Err(mobot_error(
+                py,
+                "run() is for the world's own thread (a program can use spawn())",
+            ));
+        }
+        let mut progs = Vec::new();
+        for (k, v) in programs.iter() {
+            let index = if let Ok(r) = k.cast::<Robot>() {
+                let r = r.get();
+                if !Arc::ptr_eq(&r.h.hub, &world.h.hub) {
+                    return Err(invalid(py, "programs", format!("robot {:?} is of another world", r.name)));
+                }
+                r.index
+            } else if let Ok(name) = k.extract::<String>() {
+                let core = world.h.core.bind(py).borrow();
+                let sim = core.sim.borrow();
+                sim.robot_index(py, &name)?
+            } else {
+                return Err(invalid(py, "programs", "keys must be robot names or robots"));
+            };
+            if !v.is_callable() {
+                return Err(invalid(py, "programs", "values must be callables program(robot)"));
+            }
+            progs.push((index, v.unbind()));
+        }
+        if let Some(u) = &until {
+            if !u.bind(py).is_callable() {
+                return Err(invalid(py, "until", "must be a callable until(world)"));
+            }
+        }
+        sched::run(py, slf.clone().unbind(), &world.h, progs, until, timeout, record)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.h.exec(py, |_, w| {
+            let sim = w.sim.borrow();
+            Ok(format!(
+                "World(time={:.3}, robots={:?}, objects={:?})",
+                sim.time(),
+                sim.robots.iter().map(|r| r.name.as_str()).collect::<Vec<_>>(),
+                sim.objects.iter().map(|o| o.name.as_str()).collect::<Vec<_>>()
+            ))
+        })
+    }
+}

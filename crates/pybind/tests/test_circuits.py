@@ -1,0 +1,62 @@
+"""The report's circuits and protocols from Rust, called from Python."""
+
+from __future__ import annotations
+
+import pytest
+
+import mobot
+
+
+def crate_ahead(heading: float = 20.0):
+    w = mobot.World(seed=0)
+    r = w.add_robot("tommy", model="tommy", heading=heading)
+    w.add_object("crate", shape="box", width=600, depth=600, x=700, mass=10)
+    return w, r
+
+
+def test_align_squares_up_at_the_prompt_and_in_a_run() -> None:
+    w, r = crate_ahead()
+    assert mobot.circuits.align(r) == "square"
+    # both front switches closed: the face is square ahead within align's tolerance
+    assert abs(r.pose[2]) < 4
+    w, r = crate_ahead()
+    out = {}
+    res = w.run({"tommy": lambda robot: out.setdefault("a", mobot.circuits.align(robot))})
+    assert out["a"] == "square" and res.reason == "finished"
+
+
+def test_prim_push_ends_in_an_impediment_at_a_wall() -> None:
+    w = mobot.World(seed=0)
+    r = w.add_robot("tommy", model="tommy")
+    w.add_wall("wall", start=(600, -1000), end=(600, 1000))
+    assert mobot.circuits.prim_push(r) == "impediment"
+    assert r.pose[0] == pytest.approx(550 - 152.5, abs=20)
+
+
+def test_a_protocol_is_a_program_and_stops_with_the_run() -> None:
+    w, r = crate_ahead(heading=0)
+    res = w.run({"tommy": mobot.protocols.pusher}, timeout=10)
+    assert res.reason == "timeout"
+    assert w.object("crate").pose[0] > 800  # pushed
+    x = w.object("crate").pose[0]
+    w.step(200)  # the run cancelled the protocol: nothing pushes on
+    assert w.object("crate").pose[0] == pytest.approx(x, abs=60)
+
+
+def test_the_steerer_alone_does_not_drive() -> None:
+    # Its translation is compliant: it steers what pushes it, and nothing pushes here.
+    w = mobot.World(seed=0)
+    s = w.add_robot("s", model="tommy")
+    res = w.run({"s": mobot.protocols.steerer([(0, 0), (800, 0)])}, timeout=5)
+    assert res.reason == "timeout"
+    assert abs(s.pose[0]) < 20
+
+
+def test_bad_circuit_arguments() -> None:
+    w, r = crate_ahead()
+    with pytest.raises(ValueError, match="path"):
+        mobot.circuits.steer(r, [(0, 0)])
+    with pytest.raises(ValueError, match="slid"):
+        mobot.circuits.spin(r, slid="up")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="name"):
+        r._circuit("dance")
