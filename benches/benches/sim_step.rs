@@ -12,113 +12,12 @@ use std::pin::Pin;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput};
+use mobot_benches::scenes::{Scene, build_world, couch_scene, push, scaling_scene};
 use mobot_core::{Robot, Task, Tasks};
-use mobot_sim::{
-    COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, SimBus, World, WorldConfig,
-};
+use mobot_sim::{COUCH_SIZE, ROBOT_DIAMETER, Shape, SimBus, WorldConfig};
 use rapier2d::prelude::*;
 
 const STEPS_PER_TICK: u64 = 10;
-
-/// What every benchmarked robot runs: push forward at 100 mm/s, trapping impediments.
-async fn push(r: &Robot<SimBus>) {
-    loop {
-        let _ = r.tolerate_impediments(r.translate().vel(100.0)).await;
-    }
-}
-
-/// A scene: where the objects and robots start (metres, radians).
-struct Scene {
-    boxes: Vec<(Shape, f64, Pose)>,
-    robots: Vec<Pose>,
-}
-
-fn couch_scene() -> Scene {
-    let [len, depth] = COUCH_SIZE;
-    let r = ROBOT_DIAMETER / 2.0 + 0.005;
-    Scene {
-        boxes: vec![(
-            Shape::Couch,
-            30.0,
-            Pose {
-                x: 0.0,
-                y: 0.0,
-                theta: 0.0,
-            },
-        )],
-        robots: vec![
-            Pose {
-                x: -len / 3.0,
-                y: -depth / 2.0 - r,
-                theta: std::f64::consts::FRAC_PI_2,
-            },
-            Pose {
-                x: len / 3.0,
-                y: depth / 2.0 + r,
-                theta: -std::f64::consts::FRAC_PI_2,
-            },
-        ],
-    }
-}
-
-/// N robots in pairs, each pair pushing a 600 × 400 mm box from one side, pairs 3 m apart.
-fn scaling_scene(n: usize) -> Scene {
-    let mut s = Scene {
-        boxes: Vec::new(),
-        robots: Vec::new(),
-    };
-    let cols = ((n / 2) as f64).sqrt().ceil() as usize;
-    for k in 0..n / 2 {
-        let (cx, cy) = ((k % cols) as f64 * 3.0, (k / cols) as f64 * 3.0);
-        s.boxes.push((
-            Shape::Box {
-                width: 0.6,
-                depth: 0.4,
-            },
-            10.0,
-            Pose {
-                x: cx,
-                y: cy,
-                theta: 0.0,
-            },
-        ));
-        let y = cy - 0.2 - ROBOT_DIAMETER / 2.0 - 0.005;
-        s.robots.push(Pose {
-            x: cx - 0.16,
-            y,
-            theta: std::f64::consts::FRAC_PI_2,
-        });
-        s.robots.push(Pose {
-            x: cx + 0.16,
-            y,
-            theta: std::f64::consts::FRAC_PI_2,
-        });
-    }
-    s
-}
-
-fn build_world(scene: &Scene) -> (World, Vec<SimBus>) {
-    let mut w = World::new(WorldConfig::default()).expect("world");
-    for (i, (shape, mass, pose)) in scene.boxes.iter().enumerate() {
-        w.add_object(
-            &format!("box{i}"),
-            &ObjectSpec::new(shape.clone(), *mass),
-            *pose,
-        )
-        .expect("object");
-    }
-    let buses = scene
-        .robots
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            w.add_robot(&format!("robot{i}"), &RobotSpec::tommy(), *p)
-                .expect("robot")
-                .1
-        })
-        .collect();
-    (w, buses)
-}
 
 /// Our world: physics plus every robot's core, in lockstep.
 fn bench_ours(c: &mut Criterion, group: &str, id: BenchmarkId, scene: &Scene, steps: u64) {

@@ -1,1 +1,3 @@
 //! Benchmarks live in `benches/`; see BENCHMARKS.md.
+
+pub mod scenes;

@@ -35,6 +35,7 @@
 //! twist is biased toward the inertial one. Raise the physics rate for slower pushes.
 
 use crate::rng::SeededStream;
+use wide::f32x4;
 
 /// Euclidean norm. `sqrt` is correctly rounded (IEEE 754), so this is as deterministic as
 /// `libm::hypot` and much cheaper in the per-point loops; the magnitudes here cannot overflow.
@@ -319,6 +320,17 @@ impl Default for FrictionSolverParams {
     }
 }
 
+/// The support points (relative to the centre of mass) and weights in f32, padded with
+/// zero-weight points to whole SIMD lanes of four.
+#[derive(Clone, Debug, Default)]
+struct FastSupport {
+    x: Vec<f32>,
+    y: Vec<f32>,
+    w: Vec<f32>,
+    /// The farthest point from the centre of mass, metres.
+    reach: f64,
+}
+
 /// The floor-friction state of one body: its support, coefficient and warm-start impulses.
 #[derive(Clone, Debug)]
 pub struct FloorFriction {
@@ -336,6 +348,8 @@ pub struct FloorFriction {
     warm: Vec<[f64; 2]>,
     /// `warm` is all zeros (fast sliding clears it every step; skip rewriting it).
     warm_zero: bool,
+    /// The support in f32 lanes for the fast-sliding wrench.
+    fast: FastSupport,
     drift: Option<(CofDrift, SeededStream, f64)>,
     /// Drifting part of the offset (relative to the nominal offset).
     drift_offset: [f64; 2],
@@ -365,7 +379,7 @@ impl FloorFriction {
             .collect();
         let n = rel.len();
         let nominal_offset = support.offset();
-        Self {
+        let mut f = Self {
             support,
             nominal_offset,
             mu,
@@ -376,10 +390,31 @@ impl FloorFriction {
             kinv,
             warm: vec![[0.0; 2]; n],
             warm_zero: true,
+            fast: FastSupport::default(),
             drift: None,
             drift_offset: [0.0; 2],
             last_regime: FrictionRegime::Idle,
+        };
+        f.refresh_fast();
+        f
+    }
+
+    /// Rebuilds the f32 copy of the support after its weights changed.
+    fn refresh_fast(&mut self) {
+        let n = self.rel.len().div_ceil(4) * 4;
+        let fast = &mut self.fast;
+        fast.x.clear();
+        fast.y.clear();
+        fast.w.clear();
+        for (r, w) in self.rel.iter().zip(&self.support.weights) {
+            fast.x.push(r[0] as f32);
+            fast.y.push(r[1] as f32);
+            fast.w.push(*w as f32);
         }
+        fast.x.resize(n, 0.0);
+        fast.y.resize(n, 0.0);
+        fast.w.resize(n, 0.0);
+        fast.reach = self.rel.iter().map(|r| norm(*r)).fold(0.0, f64::max);
     }
 
     /// The support distribution.
@@ -439,6 +474,7 @@ impl FloorFriction {
         ];
         self.support.set_offset(total)?;
         self.nominal_offset = offset;
+        self.refresh_fast();
         Ok(())
     }
 
@@ -471,6 +507,7 @@ impl FloorFriction {
         // An unreachable drift target (body near its edge) keeps the previous distribution.
         if self.support.set_offset(total).is_ok() {
             self.drift_offset = next;
+            self.refresh_fast();
         }
     }
 
@@ -480,18 +517,46 @@ impl FloorFriction {
     /// set of measure zero in the continuum). Homogeneous of degree 0 in `v`.
     pub fn sliding_wrench(&self, v: [f64; 3], g: f64) -> [f64; 3] {
         let k = self.mu * self.mass * g;
-        let mut f = [0.0; 3];
-        for (r, w) in self.rel.iter().zip(&self.support.weights) {
-            let u = [v[0] - v[2] * r[1], v[1] + v[2] * r[0]];
-            // Branch-free so the loop vectorises: a point at rest (u = 0) adds exactly nothing.
-            let c = k * w / norm(u).max(f64::MIN_POSITIVE);
-            let fx = -c * u[0];
-            let fy = -c * u[1];
-            f[0] += fx;
-            f[1] += fy;
-            f[2] += r[0] * fy - r[1] * fx;
+        // The wrench is homogeneous of degree 0 in v: scale v to order one so the f32 pass below
+        // neither underflows nor overflows.
+        let scale = v[0].abs().max(v[1].abs()).max(v[2].abs() * self.fast.reach);
+        if !(scale > 0.0) {
+            return [0.0; 3];
         }
-        f
+        let (vx, vy, om) = (
+            (v[0] / scale) as f32,
+            (v[1] / scale) as f32,
+            (v[2] / scale) as f32,
+        );
+        // f32 in four SIMD lanes: 196 square roots and divisions a step are most of the cost of
+        // fast sliding. Plain IEEE operations (no fused multiply-add, no approximate inverse) and
+        // the lanes added in a fixed order: the same bits every run, on every x86-64 or ARM.
+        let (vx, vy, om) = (f32x4::splat(vx), f32x4::splat(vy), f32x4::splat(om));
+        // Keeps 0/0 away for a point at rest (which then adds exactly nothing); v is of order
+        // one here, so it changes no other point's force.
+        let tiny = f32x4::splat(1e-30);
+        let mut acc = [f32x4::ZERO; 3];
+        let fast = &self.fast;
+        let lanes = |s: &[f32]| f32x4::new([s[0], s[1], s[2], s[3]]);
+        let points = fast
+            .x
+            .chunks_exact(4)
+            .zip(fast.y.chunks_exact(4))
+            .zip(fast.w.chunks_exact(4));
+        for ((x, y), w) in points {
+            let (x, y, w) = (lanes(x), lanes(y), lanes(w));
+            let (ux, uy) = (vx - om * y, vy + om * x);
+            let c = w / (ux * ux + uy * uy + tiny).sqrt();
+            let (fx, fy) = (-(c * ux), -(c * uy));
+            acc[0] += fx;
+            acc[1] += fy;
+            acc[2] += x * fy - y * fx;
+        }
+        // The points are padded to whole lanes with zero weight.
+        acc.map(|a| {
+            let a = a.to_array();
+            k * ((a[0] + a[1]) + (a[2] + a[3])) as f64
+        })
     }
 
     /// Sliding dissipation `H(v) = Σ μ m g w_i |u_i(v)|`, watts.

@@ -767,9 +767,36 @@ impl World {
         if count == 0 {
             return BumperMask::NONE;
         }
+        // A convex shape lies behind the tangent line at its point nearest the robot's centre:
+        // a switch whose whole travel stays in front of that line cannot touch it, and needs no
+        // ray cast (most of the ring, when the robot presses one face).
+        let centre = to_world([0.0, 0.0]);
+        let mut tangent: [Option<([f64; 2], [f64; 2])>; 8] = [None; 8];
+        for (t, co) in tangent.iter_mut().zip(near[..count].iter().flatten()) {
+            if !co.shape().is_convex() {
+                continue;
+            }
+            let proj = co.shape().project_point(co.position(), v32(centre), true);
+            let c = [proj.point.x as f64, proj.point.y as f64];
+            let n = [centre[0] - c[0], centre[1] - c[1]];
+            let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
+            if !proj.is_inside && len > 1e-6 {
+                *t = Some((c, [n[0] / len, n[1] / len]));
+            }
+        }
+        /// Slack for f32 geometry: a switch this close to the tangent line is cast anyway.
+        const SLACK: f64 = 1e-4;
         rays.enumerate()
             .filter(|(_, (ray, travel))| {
-                near[..count].iter().flatten().any(|co| {
+                near[..count].iter().flatten().zip(&tangent).any(|(co, t)| {
+                    if let Some((c, n)) = t {
+                        let o = [ray.origin.x as f64 - c[0], ray.origin.y as f64 - c[1]];
+                        let ahead = o[0] * n[0] + o[1] * n[1];
+                        let towards = -(ray.dir.x as f64 * n[0] + ray.dir.y as f64 * n[1]);
+                        if ahead - travel * towards.max(0.0) > SLACK {
+                            return false;
+                        }
+                    }
                     co.shape()
                         .cast_ray(co.position(), ray, *travel as f32, true)
                         .is_some()
