@@ -10,8 +10,18 @@
 //! The report's wording ("right bumpers compressed: rotate counterclockwise") names the sides as
 //! seen from the object; here each rotation turns toward the pressed switches, which is the same
 //! motion: it brings the front pair onto the face.
+//!
+//! CAMEL's flat blade (section 7: "by transforming circuits into other equivalent circuits, we
+//! have 'ported' our strategies without difficulty from TOMMY to CAMEL") gets the transformed
+//! circuit: its front pair is the blade's two ends, and each turn runs in parallel with a gentle
+//! forward press, because a blade turning in place swings its ends off the face where a ring
+//! turns without moving its rim.
 
-use mobot_core::bus::{Bus, Direction};
+use core::convert::Infallible;
+use core::future::Future;
+
+use mobot_core::bus::{BumperShape, Bus, Direction};
+use mobot_core::tasks::{Either, race};
 use mobot_core::units::Degrees;
 use mobot_core::{MotionError, Outcome, Robot};
 
@@ -44,6 +54,11 @@ pub struct AlignParams {
     pub centre: bool,
     /// Rotation speed of that sweep, °/s (slow, so stopping overshoots by a fraction of a degree).
     pub centre_vel: f32,
+    /// On a blade: the speed of the forward press that runs with every turn, mm/s.
+    pub press_vel: f32,
+    /// On a blade: the force limit of that press, torque units (gentle: it holds the blade on
+    /// the face without pushing a box along).
+    pub press_torque: f32,
 }
 
 impl Default for AlignParams {
@@ -59,6 +74,8 @@ impl Default for AlignParams {
             reach: 1500.0,
             centre: true,
             centre_vel: 5.0,
+            press_vel: 40.0,
+            press_torque: 30.0,
         }
     }
 }
@@ -125,14 +142,18 @@ pub async fn align<B: Bus>(
                 // Turn toward the pressed switches by their bearing, stopping as soon as both
                 // front switches close.
                 let bearing = layout.contact_bearing(pressed).unwrap_or(Degrees(0.0)).0;
-                let out = r
-                    .tolerate_impediments(
+                let out = turn(
+                    r,
+                    &layout,
+                    p,
+                    r.tolerate_impediments(
                         r.rotate()
                             .by(bearing)
                             .vel(p.rotate_vel)
                             .until(|s| layout.front_pair_pressed(s.bumpers)),
-                    )
-                    .await?;
+                    ),
+                )
+                .await?;
                 rotations += 1;
                 if out != Outcome::Until(true) {
                     failed += 1;
@@ -165,19 +186,56 @@ async fn centre<B: Bus>(
     sign: f32,
     p: &AlignParams,
 ) -> Result<(), MotionError<B::Error>> {
-    let sweep = r
-        .tolerate_impediments(
+    let sweep = turn(
+        r,
+        layout,
+        p,
+        r.tolerate_impediments(
             r.rotate()
                 .by(sign * 30.0)
                 .vel(p.centre_vel)
                 .until(|s| (!layout.front_pair_pressed(s.bumpers)).then_some(s.distance)),
+        ),
+    )
+    .await?;
+    if let Outcome::Until(width) = sweep {
+        turn(
+            r,
+            layout,
+            p,
+            r.tolerate_impediments(r.rotate().by(-width / 2.0).vel(p.centre_vel)),
         )
         .await?;
-    if let Outcome::Until(width) = sweep {
-        r.tolerate_impediments(r.rotate().by(-width / 2.0).vel(p.centre_vel))
-            .await?;
     }
     Ok(())
+}
+
+/// One of align's turns: on a ring just the rotation; on a blade, the rotation ∥ a gentle
+/// forward press, ending with the rotation.
+async fn turn<B: Bus, T>(
+    r: &Robot<B>,
+    layout: &BumperLayout,
+    p: &AlignParams,
+    rotation: impl Future<Output = Result<Outcome<T>, MotionError<B::Error>>>,
+) -> Result<Outcome<T>, MotionError<B::Error>> {
+    if layout.shape() == BumperShape::Ring {
+        return rotation.await;
+    }
+    match race(rotation, press_on(r, p)).await {
+        Either::Left(out) => out,
+        Either::Right(Err(e)) => Err(e),
+    }
+}
+
+/// Presses forward gently for ever (a stall against the face is the point, not an error).
+async fn press_on<B: Bus>(
+    r: &Robot<B>,
+    p: &AlignParams,
+) -> Result<Infallible, MotionError<B::Error>> {
+    loop {
+        r.tolerate_impediments(r.translate().vel(p.press_vel).torque(p.press_torque))
+            .await?;
+    }
 }
 
 /// Figure 8's random repositioning: back off, turn by a random angle, and approach again.

@@ -5,7 +5,7 @@
 //! the face").
 
 use mobot_core::Robot;
-use mobot_core::bus::{BumperMask, BumperRing, Bus};
+use mobot_core::bus::{BumperMask, BumperRing, BumperShape, Bus};
 use mobot_core::units::{Degrees, SwitchId};
 
 /// Most switches a layout can hold (a [`BumperMask`] has 32 bits).
@@ -31,23 +31,36 @@ pub struct BumperLayout {
     bearings: [f32; MAX_SWITCHES],
     front_left: u8,
     front_right: u8,
+    shape: BumperShape,
 }
 
 impl BumperLayout {
-    /// Reads the layout from a bumper ring: the front pair is the switch with the smallest
-    /// positive bearing (left) and the one with the largest negative bearing (right).
+    /// Reads the layout from a bumper ring. The front pair is the pair whose closing together
+    /// means the face is square: on a ring, the switch with the smallest positive bearing (left)
+    /// and the one with the largest negative bearing (right); on a blade, its two ends (the
+    /// widest pair, so the finest angle: atan(δ/w)).
     pub fn of<R: BumperRing + ?Sized>(ring: &R) -> BumperLayout {
         let count = (ring.switch_count() as usize).min(MAX_SWITCHES);
+        let shape = ring.bumper_shape();
         let mut bearings = [0.0; MAX_SWITCHES];
         let (mut front_left, mut front_right) = (0u8, 0u8);
-        let (mut best_left, mut best_right) = (f32::INFINITY, f32::NEG_INFINITY);
+        // Ring: nearest the heading on each side. Blade: farthest from it.
+        let nearer = |b: f32, best: f32| match shape {
+            BumperShape::Ring => b.abs() < best.abs(),
+            BumperShape::Blade => b.abs() > best.abs(),
+        };
+        let start = match shape {
+            BumperShape::Ring => f32::INFINITY,
+            BumperShape::Blade => 0.0,
+        };
+        let (mut best_left, mut best_right) = (start, -start);
         for (i, b) in bearings.iter_mut().enumerate().take(count) {
             *b = wrap(ring.switch_bearing(SwitchId(i as u8)).0);
-            if *b >= 0.0 && *b < best_left {
+            if *b >= 0.0 && nearer(*b, best_left) {
                 best_left = *b;
                 front_left = i as u8;
             }
-            if *b < 0.0 && *b > best_right {
+            if *b < 0.0 && nearer(*b, best_right) {
                 best_right = *b;
                 front_right = i as u8;
             }
@@ -57,7 +70,13 @@ impl BumperLayout {
             bearings,
             front_left,
             front_right,
+            shape,
         }
+    }
+
+    /// How the switches are laid out (a blade gets the transformed circuits, section 7).
+    pub fn shape(&self) -> BumperShape {
+        self.shape
     }
 
     /// The layout of `robot`'s bumpers.

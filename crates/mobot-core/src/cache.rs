@@ -10,8 +10,8 @@
 use core::fmt;
 
 use crate::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Drive, ErrorType, Leds,
-    Odometry, Param, Pose, SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, BumperShape, Buttons, Clock, Color, Drive, ErrorType,
+    Leds, Odometry, Param, Pose, SonarRing, Wheelbase,
 };
 use crate::units::{ButtonId, Degrees, Instant, LedId, Millimetres, SonarId, SwitchId};
 
@@ -240,6 +240,9 @@ impl<B: BumperRing> BumperRing for Cache<B> {
     }
     fn switch_bearing(&self, id: SwitchId) -> Degrees {
         self.inner.switch_bearing(id)
+    }
+    fn bumper_shape(&self) -> BumperShape {
+        self.inner.bumper_shape()
     }
     fn read_bumpers(&mut self) -> Result<BumperMask, B::Error> {
         self.stats.reads += 1;

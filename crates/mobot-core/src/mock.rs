@@ -7,8 +7,8 @@
 use core::convert::Infallible;
 
 use crate::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Direction, Drive, ErrorType,
-    Leds, Odometry, Param, ParamKind, Pose, SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, BumperShape, Buttons, Clock, Color, Direction, Drive,
+    ErrorType, Leds, Odometry, Param, ParamKind, Pose, SonarRing, Wheelbase,
 };
 use crate::units::{ButtonId, Degrees, Instant, LedId, Millimetres, Seconds, SonarId, SwitchId};
 
@@ -272,6 +272,9 @@ impl BumperRing for MockBus {
     fn switch_bearing(&self, id: SwitchId) -> Degrees {
         Degrees(-157.5 + 45.0 * id.0 as f32)
     }
+    fn bumper_shape(&self) -> BumperShape {
+        BumperShape::Ring
+    }
     fn read_bumpers(&mut self) -> Result<BumperMask, Infallible> {
         Ok(self.bumpers)
     }
@@ -446,6 +449,9 @@ impl<B: BumperRing> BumperRing for FaultyBus<B> {
     }
     fn switch_bearing(&self, id: SwitchId) -> Degrees {
         self.inner.switch_bearing(id)
+    }
+    fn bumper_shape(&self) -> BumperShape {
+        self.inner.bumper_shape()
     }
     fn read_bumpers(&mut self) -> Result<BumperMask, ErrorKind> {
         self.check(Call::ReadBumpers)?;

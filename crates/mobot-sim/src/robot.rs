@@ -71,8 +71,8 @@ use core::convert::Infallible;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use mobot_core::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, Buttons, Clock, Color, Direction, Drive, ErrorType,
-    Leds, Odometry, Param, ParamKind, Pose as CorePose, SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, BumperShape, Buttons, Clock, Color, Direction, Drive,
+    ErrorType, Leds, Odometry, Param, ParamKind, Pose as CorePose, SonarRing, Wheelbase,
 };
 use mobot_core::units::{ButtonId, Degrees, Instant, LedId, Millimetres, SonarId, SwitchId};
 
@@ -1108,6 +1108,21 @@ impl BumperRing for SimBus {
                 .get(id.0 as usize)
                 .map_or(0.0, |s| s.bearing.to_degrees() as f32),
         )
+    }
+    fn bumper_shape(&self) -> BumperShape {
+        // Switches that all push the same way sit on a line: a blade.
+        let m = lock(&self.module);
+        let d0 = m.spec.switches.first().map_or([1.0, 0.0], |s| s.direction);
+        let parallel = m
+            .spec
+            .switches
+            .iter()
+            .all(|s| s.direction[0] * d0[0] + s.direction[1] * d0[1] > 0.9999);
+        if parallel && m.spec.switches.len() > 1 {
+            BumperShape::Blade
+        } else {
+            BumperShape::Ring
+        }
     }
     fn read_bumpers(&mut self) -> Result<BumperMask, Infallible> {
         Ok(lock(&self.module).bumpers)

@@ -56,3 +56,30 @@ where
     .unwrap();
     kept
 }
+
+/// As [`box_and_tommy`], with any robot model.
+pub fn box_and_robot(
+    seed: u64,
+    [width, depth]: [f64; 2],
+    mass: f64,
+    box_pose: Pose,
+    spec: &RobotSpec,
+    robot_pose: Pose,
+) -> (Runner, BodyId, RobotId) {
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let boxed = run
+        .world_mut()
+        .add_object(
+            "box",
+            &ObjectSpec::new(Shape::Box { width, depth }, mass),
+            box_pose,
+        )
+        .unwrap();
+    let robot = run.add_robot(spec.model, spec, robot_pose).unwrap();
+    (run, boxed, robot)
+}

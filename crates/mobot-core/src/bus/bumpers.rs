@@ -39,6 +39,18 @@ impl BumperMask {
     }
 }
 
+/// How the switches are laid out, which decides how a circuit reads them (report section 7: a
+/// flat blade and a semicircular bumper interact with a face differently, so circuits are
+/// transformed for one or the other).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BumperShape {
+    /// Around a round body (TOMMY, LILY): the body turns in place without moving its rim.
+    Ring,
+    /// Along a flat front edge (CAMEL): turning in place swings the blade's ends on and off a
+    /// face.
+    Blade,
+}
+
 /// A ring (or, on CAMEL, a line) of bumper switches.
 ///
 /// Report: sections 5.2 and 6.2.3, Figure 8 (align reads the bumper configuration).
@@ -48,6 +60,8 @@ pub trait BumperRing: ErrorType {
     /// Where switch `id` sits, as a bearing from the robot's heading (counter-clockwise positive).
     /// Circuits use it to tell front, left and right switches apart on any robot.
     fn switch_bearing(&self, id: SwitchId) -> Degrees;
+    /// How the switches are laid out.
+    fn bumper_shape(&self) -> BumperShape;
     /// The switches compressed now.
     fn read_bumpers(&mut self) -> Result<BumperMask, Self::Error>;
 }
@@ -58,6 +72,9 @@ impl<T: BumperRing + ?Sized> BumperRing for &mut T {
     }
     fn switch_bearing(&self, id: SwitchId) -> Degrees {
         T::switch_bearing(self, id)
+    }
+    fn bumper_shape(&self) -> BumperShape {
+        T::bumper_shape(self)
     }
     fn read_bumpers(&mut self) -> Result<BumperMask, Self::Error> {
         T::read_bumpers(self)

@@ -10,7 +10,7 @@ mod panel;
 mod sonar;
 mod wheelbase;
 
-pub use bumpers::{BumperMask, BumperRing};
+pub use bumpers::{BumperMask, BumperRing, BumperShape};
 pub use clock::Clock;
 pub use error::{Error, ErrorKind, ErrorType};
 pub use odometry::{Odometry, Pose};

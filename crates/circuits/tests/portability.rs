@@ -1,0 +1,168 @@
+//! Portability (report section 7): the same circuit code on TOMMY, LILY and CAMEL, each reading
+//! its own bumper geometry from the bus, with the success rate per model. CAMEL's flat blade
+//! gets the transformed align: its front pair is the blade's end pair and every turn runs with a
+//! gentle forward press (see `align`'s module docs).
+
+mod common;
+
+use mobot_circuits::{AlignParams, Aligned, PushTrackParams, Rng, Tracked, align, push_track};
+use mobot_sim::{Chassis, Pose, RobotSpec, ring_align_angle};
+
+/// How far the robot's outline reaches from its centre, metres.
+fn reach(spec: &RobotSpec) -> f64 {
+    match spec.chassis {
+        Chassis::Disc { radius } => radius,
+        Chassis::Rectangle { length, width } => (length / 2.0).hypot(width / 2.0),
+    }
+}
+
+/// The largest |θ| at which the pair the circuit squares on can both be closed, radians: the
+/// ring's front pair (`ring_align_angle`), or a blade's end pair `w` apart, atan(δ/w).
+fn align_bound(spec: &RobotSpec) -> f64 {
+    let travel = spec.switches[0].travel;
+    match spec.chassis {
+        Chassis::Disc { radius } => ring_align_angle(radius, spec.switches.len(), travel),
+        Chassis::Rectangle { .. } => {
+            let ys = spec.switches.iter().map(|s| s.base[1]);
+            let w = ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
+            (travel / w).atan()
+        }
+    }
+}
+
+/// One approach from up to ±60° off the normal of a heavy box's face at x = 0.5 m; returns
+/// whether it ended square and the final relative heading, degrees.
+fn align_once(spec: &RobotSpec, seed: u64) -> (Option<Aligned>, f64, f64) {
+    let mut pick = Rng::new(seed ^ 0xA11E);
+    let theta0 = pick.uniform(-60.0, 60.0) as f64;
+    let offset = pick.uniform(-0.3, 0.3) as f64;
+    let (mut run, face, id) = common::box_and_robot(
+        seed,
+        [0.6, 1.5],
+        200.0,
+        Pose {
+            x: 0.8,
+            y: 0.0,
+            theta: 0.0,
+        },
+        spec,
+        Pose {
+            x: 0.5 - 0.3 - reach(spec),
+            y: offset,
+            theta: theta0.to_radians(),
+        },
+    );
+    let outcome = common::spawn_keeping(&mut run, id, move |r| async move {
+        let mut rng = Rng::new(seed);
+        align(&r, &AlignParams::default(), &mut rng).await
+    });
+    run.run_for(60.0).unwrap();
+    let body = run.body(id).unwrap();
+    let heading = run.world().pose(body).unwrap().theta - run.world().pose(face).unwrap().theta;
+    let final_theta = mobot_circuits::contact::wrap(heading.to_degrees() as f32) as f64;
+    (outcome.get(), theta0, final_theta)
+}
+
+#[test]
+fn align_runs_on_every_model() {
+    let models = [RobotSpec::tommy(), RobotSpec::lily(), RobotSpec::camel()];
+    let seeds = 20u64;
+    let mut rates = Vec::new();
+    for spec in &models {
+        // Both end switches of the pair the circuit squares on closed ⇒ |θ| ≤ atan(δ/w).
+        let bound = align_bound(spec).to_degrees();
+        let runs: Vec<_> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..seeds)
+                .map(|seed| s.spawn(move || align_once(spec, seed)))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        let ok = runs
+            .iter()
+            .filter(|(o, _, th)| matches!(o, Some(Aligned::Square { .. })) && th.abs() <= bound)
+            .count();
+        for (o, t0, th) in &runs {
+            println!("{}: from {t0:+6.1}°: {o:?}, final {th:+.2}°", spec.model);
+        }
+        println!("align on {}: {ok}/{seeds} within ±{bound:.2}°", spec.model);
+        rates.push((spec.model, ok));
+    }
+    for (model, ok) in rates {
+        assert!(
+            ok as u64 * 100 >= 95 * seeds,
+            "{model}: {ok}/{seeds} aligned"
+        );
+    }
+}
+
+/// Push-track on a 20 kg, 1200 mm face from ±300 mm along it: whether it ended by breaking
+/// contact near the face's left end and turned the box clockwise (the report's Figure 6a).
+fn push_track_once(spec: &RobotSpec, seed: u64) -> (Option<Tracked>, f64, f64) {
+    let (depth, face) = (0.6, 1.2);
+    let mut pick = Rng::new(seed ^ 0x7EAC);
+    let start = pick.uniform(-0.3, 0.3) as f64;
+    let (mut run, boxed, id) = common::box_and_robot(
+        seed,
+        [depth, face],
+        20.0,
+        Pose::default(),
+        spec,
+        Pose {
+            x: -depth / 2.0 - spec.chassis.front() - 0.002,
+            y: start,
+            theta: 0.0,
+        },
+    );
+    let end = common::spawn_keeping(&mut run, id, move |r| async move {
+        let mut rng = Rng::new(seed);
+        push_track(&r, &PushTrackParams::default(), &mut rng).await
+    });
+    run.run_for(60.0).unwrap();
+    let w = run.world();
+    let (b, p) = (
+        w.pose(boxed).unwrap(),
+        w.pose(run.body(id).unwrap()).unwrap(),
+    );
+    let along = -b.theta.sin() * (p.x - b.x) + b.theta.cos() * (p.y - b.y);
+    (end.get(), along, w.turned(boxed).unwrap().to_degrees())
+}
+
+/// Push-track is ported to the ring robots only. On CAMEL's blade, turned 35° off the face, one
+/// corner digs in instead of sliding (2/20 runs slid to the end when measured; most turned the
+/// box the wrong way): the blade needs its own transformed slide, which is not written yet.
+#[test]
+fn push_track_runs_on_both_ring_models() {
+    let models = [RobotSpec::tommy(), RobotSpec::lily()];
+    let seeds = 20u64;
+    let mut rates = Vec::new();
+    for spec in &models {
+        let runs: Vec<_> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..seeds)
+                .map(|seed| s.spawn(move || push_track_once(spec, seed)))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        // The break comes as the bumper leaves the face's corner: the centre is then within
+        // the robot's reach of the end.
+        let ok = runs
+            .iter()
+            .filter(|(end, along, turned)| {
+                *end == Some(Tracked::ContactBreak) && *along > 0.6 - reach(spec) && *turned < -1.0
+            })
+            .count();
+        for (end, along, turned) in &runs {
+            println!(
+                "{}: {end:?} at {along:+.3} m, box turned {turned:+.1}°",
+                spec.model
+            );
+        }
+        println!(
+            "push-track on {}: {ok}/{seeds} slid to the left end and turned the box clockwise",
+            spec.model
+        );
+        rates.push((spec.model, ok));
+    }
+    for (model, ok) in rates {
+        assert!(ok as u64 * 100 >= 95 * seeds, "{model}: {ok}/{seeds}");
+    }
+}
