@@ -894,10 +894,6 @@ impl RobotModule {
     }
 }
 
-/// How far, in time at the acceleration limit, a servo's reference may lead the axis's real
-/// velocity (the profile generator's following-error bound), seconds.
-pub const FOLLOWING_TIME: f64 = 0.05;
-
 /// Time constant of the servos' integral action, seconds.
 pub const SERVO_INTEGRAL_TIME: f64 = 0.02;
 
@@ -942,15 +938,6 @@ fn servo(
         accel * dt
     };
     a.v_ref += (target - a.v_ref).clamp(-max_dv, max_dv);
-    // Anti-windup of a slowing reference: an axis stopped short (by a wall) while its reference
-    // ramps down or reverses does not let the reference run ahead of it, so the new command
-    // starts from where the axis really is instead of first driving on into what stopped it.
-    // (Speeding up under load is left alone: that is a push, and the stall detector's business.)
-    let slowing = target * a.v_ref < 0.0 || target.abs() < a.v_ref.abs();
-    if slowing {
-        let lead = accel * FOLLOWING_TIME;
-        a.v_ref = a.v_ref.clamp(v - lead, v + lead);
-    }
     // Proportional on the robot's own inertia (reach v_ref within the step), plus an integral
     // term with time constant SERVO_INTEGRAL_TIME for the load it pushes: without it a slow push
     // against a heavy object asks for only inertia·v/dt, neither moving it nor saturating (so it
@@ -1073,22 +1060,6 @@ impl Wheelbase for SimBus {
         a.stalled = false;
         a.done = false;
         a.motor.saturated_for = 0.0;
-        // The load learnt by the integral term carries over to a new move the same way (a push
-        // that goes on); against the new direction it is wound-up force that would drive the
-        // robot back into what it pressed, so it is dropped.
-        let sign = match drive {
-            Drive::Velocity(Direction::Forward) => 1.0,
-            Drive::Velocity(Direction::Reverse) => -1.0,
-            Drive::Distance(d) if d.is_finite() => (d as f64).signum(),
-            _ => 0.0,
-        };
-        if a.bias * sign <= 0.0 {
-            a.bias = 0.0;
-        }
-        // The new profile starts from the speed the axis has, not from the last reference: a
-        // robot stopped by a wall while its reference was still ramping down would otherwise go
-        // on driving into the wall (and stall) before the new move could begin.
-        a.v_ref = a.velocity;
         a.mode = match drive {
             Drive::Velocity(Direction::Forward) => Mode::Velocity(1.0),
             Drive::Velocity(Direction::Reverse) => Mode::Velocity(-1.0),
@@ -1104,12 +1075,7 @@ impl Wheelbase for SimBus {
     }
 
     fn stop(&mut self, axis: Axis) -> Result<(), Infallible> {
-        let mut m = lock(&self.module);
-        let a = &mut m.axes[axis.index()];
-        a.mode = Mode::Hold;
-        // A stopped motor stops pushing: the integral term's learnt load would otherwise keep
-        // pressing whatever the robot was pushing.
-        a.bias = 0.0;
+        lock(&self.module).axes[axis.index()].mode = Mode::Hold;
         Ok(())
     }
 
