@@ -14,29 +14,12 @@ use mobot_sim::{BodyId, ObjectSpec, Pose, RobotSpec, Shape, SimBus, World, World
 /// `box_pose` and a TOMMY at `robot_pose`.
 pub fn box_and_tommy(
     seed: u64,
-    [width, depth]: [f64; 2],
+    size: [f64; 2],
     mass: f64,
     box_pose: Pose,
     robot_pose: Pose,
 ) -> (Runner, BodyId, RobotId) {
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let boxed = run
-        .world_mut()
-        .add_object(
-            "box",
-            &ObjectSpec::new(Shape::Box { width, depth }, mass),
-            box_pose,
-        )
-        .unwrap();
-    let robot = run
-        .add_robot("tommy", &RobotSpec::tommy(), robot_pose)
-        .unwrap();
-    (run, boxed, robot)
+    box_and_robot(seed, size, mass, box_pose, &RobotSpec::tommy(), robot_pose)
 }
 
 /// Spawns `program` on `robot` and returns where its value lands once it ends.
@@ -80,6 +63,7 @@ pub fn box_and_robot(
             box_pose,
         )
         .unwrap();
-    let robot = run.add_robot(spec.model, spec, robot_pose).unwrap();
+    let name = spec.model.to_lowercase();
+    let robot = run.add_robot(&name, spec, robot_pose).unwrap();
     (run, boxed, robot)
 }
