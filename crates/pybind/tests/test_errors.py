@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import _thread
 import math
+import signal
 import threading
 import traceback
 
@@ -136,6 +137,16 @@ def test_a_program_that_raises_stops_the_run_and_the_others() -> None:
 
 
 def test_ctrl_c_during_run_stops_cleanly() -> None:
+    # A terminal's Ctrl-C reaches Python's default handler; a job started in the background
+    # (as CI may start this suite) inherits SIGINT ignored, and interrupt_main then does nothing.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        _ctrl_c_during_run_stops_cleanly()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _ctrl_c_during_run_stops_cleanly() -> None:
     w, r = world()
 
     def forever(robot: mobot.Robot) -> None:
