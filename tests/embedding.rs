@@ -79,6 +79,12 @@ fn align_squares_up_over_the_byte_bus_from_every_approach() {
         "align on the byte bus: {squared}/{} within ±{bound:.2}°",
         headings.len()
     );
+    // A row of EXPERIMENTS.md (scripts/experiments).
+    println!(
+        "EXPERIMENT\tembedding: align over the byte bus\t{}\t{squared}\tfinal |θ| ≤ {bound:.2}° \
+         from ±50°\tsection 6.2.2: the robot's program reaches its modules over a serial link",
+        headings.len()
+    );
     assert_eq!(squared, headings.len());
 }
 

@@ -78,9 +78,16 @@ fn align_squares_up_within_the_bumper_bound_in_95_percent_of_approaches() {
         runs.len(),
         reacquired
     );
+    let mean = runs.iter().map(|r| r.final_theta.abs()).sum::<f64>() / runs.len() as f64;
+    common::experiment(
+        "align, TOMMY, approaches up to ±60° off the normal",
+        runs.len(),
+        ok,
+        &format!("final |θ| ≤ {bound:.2}° (mean {mean:.2}°); {reacquired} needed a random reacquire"),
+        "Figure 8: align terminates with both front switches compressed",
+    );
     assert!(ok * 100 >= 95 * runs.len(), "{ok}/{} aligned", runs.len());
     // Centred in the both-closed window rather than at its edge: far inside the bound on average.
-    let mean = runs.iter().map(|r| r.final_theta.abs()).sum::<f64>() / runs.len() as f64;
     println!("mean |final θ| {mean:.2}°");
     assert!(
         mean < bound / 3.0,

@@ -9,6 +9,8 @@
 //! Measured (2026-12-12, seeds 0-19): (I) 20/20, moved 0.626-0.669 m; (II) 20/20 by sonar after
 //! 0.24-0.53 m of the 0.90 m limit, 20/20 at the limit without sonar.
 
+mod common;
+
 use mobot_circuits::{
     GrazeParams, Grazed, PushTrackParams, Rng, Slide, Tracked, graze, push_track,
 };
@@ -150,6 +152,13 @@ fn an_impeded_push_track_grazes_on_to_a_longer_lever_arm() {
         }
     }
     println!("graze (I): {ok}/{seeds} recontacted further along by the step ±15%");
+    common::experiment(
+        "graze after an impediment",
+        seeds as usize,
+        ok as usize,
+        &format!("recontact {step:.3} m further along (formula) ± 15 %"),
+        "section 5.2: graze ends on recontact with a longer lever arm",
+    );
     assert_eq!(ok, seeds);
 }
 
@@ -181,6 +190,13 @@ fn near_the_end_of_the_face_graze_detects_it_passed_the_end() {
     }
     println!(
         "graze (II): {by_sonar}/{seeds} detected the end by sonar before the limit, {by_limit}/{seeds} without sonar at the limit"
+    );
+    common::experiment(
+        "graze near the end of the face",
+        seeds as usize,
+        by_sonar as usize,
+        &format!("end seen by sonar before the distance limit ({by_limit}/{seeds} at the limit without sonar)"),
+        "section 5.2: graze detects by sonar that it passed the end of the face",
     );
     assert!(by_sonar * 100 >= 95 * seeds, "{by_sonar}/{seeds}");
     assert_eq!(by_limit, seeds);

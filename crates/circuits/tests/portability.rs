@@ -85,6 +85,13 @@ fn align_runs_on_every_model() {
             println!("{}: from {t0:+6.1}°: {o:?}, final {th:+.2}°", spec.model);
         }
         println!("align on {}: {ok}/{seeds} within ±{bound:.2}°", spec.model);
+        common::experiment(
+            &format!("portability: align on {}", spec.model),
+            seeds as usize,
+            ok,
+            &format!("final |θ| ≤ {bound:.2}°"),
+            "section 7: the same circuits on TOMMY, LILY and CAMEL (CAMEL transformed for its blade)",
+        );
         rates.push((spec.model, ok));
     }
     for (model, ok) in rates {
@@ -159,6 +166,13 @@ fn push_track_runs_on_both_ring_models() {
         println!(
             "push-track on {}: {ok}/{seeds} slid to the left end and turned the box clockwise",
             spec.model
+        );
+        common::experiment(
+            &format!("portability: push-track on {}", spec.model),
+            seeds as usize,
+            ok,
+            "slid to the face's end and turned the box clockwise (CAMEL: not ported)",
+            "section 7: the same circuits on every robot",
         );
         rates.push((spec.model, ok));
     }

@@ -76,6 +76,13 @@ fn push_track_slides_to_the_end_of_the_face_and_turns_the_box_clockwise() {
     println!(
         "push-track: {broke}/20 broke contact at the face's left end, {clockwise}/20 turned the box clockwise by > 1°"
     );
+    common::experiment(
+        "push-track, 20 kg box, from anywhere on a 1200 mm face",
+        runs.len(),
+        broke.min(clockwise),
+        &format!("{broke} broke contact at the face's end, {clockwise} turned the box clockwise"),
+        "section 5.2: push-track slides along the face, its lever arm growing, to a contact break",
+    );
     assert_eq!(
         broke,
         runs.len(),

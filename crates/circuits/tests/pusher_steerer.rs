@@ -27,6 +27,7 @@
 //!   Measured: 20/20; the box goes 2051-2080 mm forward, then 1816-2051 mm back, turning
 //!   81.6°-86.2° in all; each robot traded once, about 70 s a run.
 
+mod common;
 mod pusher_steerer_scene;
 
 use std::cell::Cell;
@@ -168,6 +169,13 @@ fn different_boxes_same_code() {
         let ok = mine.iter().filter(|r| r.ok()).count();
         rates.push(ok);
         println!("{name}: {ok}/{} succeed", mine.len());
+        common::experiment(
+            &format!("Pusher/Steerer, {name}, same code"),
+            mine.len(),
+            ok,
+            "reached the path's end with the box's faces square to it",
+            "section 5.3: boxes of different size, mass and centre of friction, no retuning",
+        );
     }
     let total: usize = rates.iter().sum();
     println!("all boxes: {total}/{} succeed", runs.len());
@@ -314,6 +322,13 @@ fn back_and_fill_by_role_trading() {
     }
     let ok = runs.iter().filter(|r| r.ok()).count();
     println!("back-and-fill: {ok}/{} succeed", runs.len());
+    common::experiment(
+        "Pusher/Steerer back-and-fill by role trading",
+        runs.len(),
+        ok,
+        "box forward, then back, the robots keeping their faces",
+        "section 5.3.2: the robots swap roles to reverse, without moving to other faces",
+    );
     // Same scene and seed, same bits: run seed 0 again in a fresh thread.
     let again = std::thread::spawn(|| reversal(0)).join().unwrap();
     assert_eq!(format!("{again:?}"), format!("{:?}", runs[0]));

@@ -30,6 +30,7 @@
 //!   box centre: max 515 mm, RMS 123 mm. The error is the Steerer's dead reckoning (0.5°/√m of
 //!   heading drift): it follows the path it believes it is on to within pure pursuit's 32 mm.
 
+mod common;
 mod pusher_steerer_scene;
 
 use std::cell::Cell;
@@ -204,6 +205,16 @@ fn ninety_degree_arc_recovers_from_a_poor_placement() {
         left.len(),
         left.iter().map(|r| r.wrong_way).fold(0.0, f64::max)
     );
+    common::experiment(
+        "Pusher/Steerer, 90° arc, Pusher poorly placed",
+        runs.len(),
+        n_ok,
+        &format!(
+            "faces within 10° of perpendicular to the path at its end; {wrong}/{} turned the box the wrong way first and recovered",
+            left.len()
+        ),
+        "section 5.3, Figure 11: the pair recovers from a poor initial placement",
+    );
     // Measured 20/20 (see the module docs); allow one failure.
     assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
     // By its own odometry the Steerer tracks the arc as pure pursuit does: it cuts inside a curve
@@ -293,6 +304,18 @@ fn fifty_foot_curving_path() {
         mean(|r| r.box_ct.1),
         runs.iter().map(|r| r.time).fold(f64::INFINITY, f64::min),
         worst(|r| r.time),
+    );
+    common::experiment(
+        "Pusher/Steerer, 15.24 m (50 ft) curving path",
+        runs.len(),
+        n_ok,
+        &format!(
+            "cross-track: Steerer max {:.0} mm, box centre max {:.0} mm, RMS {:.0} mm",
+            worst(|r| r.steerer_ct.0),
+            worst(|r| r.box_ct.0),
+            mean(|r| r.box_ct.1)
+        ),
+        "section 5.3: steering a box along a path (the report's runs: 50 ft)",
     );
     assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
     // Measured: box centre max 515 mm, mean RMS 120 mm (see the module docs).

@@ -67,3 +67,9 @@ pub fn box_and_robot(
     let robot = run.add_robot(&name, spec, robot_pose).unwrap();
     (run, boxed, robot)
 }
+
+/// Prints one row of `EXPERIMENTS.md`: `scripts/experiments` reruns the experiments and collects
+/// these lines (tab-separated, so the texts may hold commas) into its table.
+pub fn experiment(name: &str, trials: usize, successes: usize, figure: &str, claim: &str) {
+    println!("EXPERIMENT\t{name}\t{trials}\t{successes}\t{figure}\t{claim}");
+}
