@@ -17,6 +17,9 @@ same every time::
         return r.translate(until=lambda s: r.read_bumpers() != 0)
 
     result = w.run({"lily": program}, timeout=30)
+
+Many seeded samples run as one task each on any ``concurrent.futures.Executor`` (a process pool,
+a Dask cluster) with :func:`sweep`, the same results whichever runs them.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from ._errors import (
     UnknownName,
 )
 from ._mobot import Object, Robot, RunResult, Status, Tolerate, World, scenarios
+from ._sweep import SampleError, sample_seeds, sweep
 from . import circuits, protocols
 
 __all__ = [
@@ -44,6 +48,7 @@ __all__ = [
     "Object",
     "Robot",
     "RunResult",
+    "SampleError",
     "SimulationError",
     "Status",
     "Tolerate",
@@ -51,7 +56,9 @@ __all__ = [
     "World",
     "circuits",
     "protocols",
+    "sample_seeds",
     "scenarios",
+    "sweep",
     "MODELS",
     "SHAPES",
 ]
