@@ -10,14 +10,12 @@ use std::task::{Context, Poll, Waker};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use mobot_circuits::{
-    AlignParams, AsyncOnlineParams, GrazeParams, Path, PushParams, PushTrackParams,
-    PusherParams, Rng, Slide, SpinParams, SteerParams, TwoMThetaParams,
-};
+use mobot_circuits::{AsyncOnlineParams, Path, PusherParams, Rng, Slide};
 use mobot_core::{MotionError, MotionStatus};
 
 use crate::errors::invalid;
 use crate::motion;
+use crate::params::Params;
 use crate::world::{Handle, WorldCore};
 
 /// What a circuit returned, before it becomes a Python value.
@@ -40,6 +38,8 @@ pub(crate) struct CircuitReq {
     pub(crate) path: Option<Vec<[f32; 2]>>,
     pub(crate) slid: Slide,
     pub(crate) from_normal: f32,
+    /// Its settings, from the call's keywords (checked there).
+    pub(crate) params: Params,
 }
 
 /// The names `Robot._circuit` knows.
@@ -69,11 +69,17 @@ fn variant(v: &impl std::fmt::Debug) -> Value {
     Value::Name(out)
 }
 
+/// Checks a circuit's name at the call.
+pub(crate) fn check_name(py: Python<'_>, name: &str) -> PyResult<()> {
+    if !NAMES.contains(&name) {
+        return Err(invalid(py, "name", format!("unknown circuit {name:?} (known: {})", NAMES.join(", "))));
+    }
+    Ok(())
+}
+
 /// Checks a request at the call (before anything runs).
 pub(crate) fn check(py: Python<'_>, req: &CircuitReq) -> PyResult<()> {
-    if !NAMES.contains(&req.name.as_str()) {
-        return Err(invalid(py, "name", format!("unknown circuit {:?} (known: {})", req.name, NAMES.join(", "))));
-    }
+    check_name(py, &req.name)?;
     if req.name == "steer" {
         let pts = req.path.as_deref().unwrap_or(&[]);
         Path::new(pts).map_err(|e| invalid(py, "path", format!("{e:?}")))?;
@@ -85,69 +91,59 @@ pub(crate) fn check(py: Python<'_>, req: &CircuitReq) -> PyResult<()> {
 pub(crate) fn start(w: &WorldCore, req: &CircuitReq) -> CircuitFuture {
     let (core, seed) = {
         let sim = w.sim.borrow();
+        // A robot's own seed, as `mobot run` gives its program (mobot_sim::programs).
         let seed = mobot_sim::programs::robot_seed(sim.runner.world().config().seed, req.robot);
         (sim.robots[req.robot].core.clone(), seed)
     };
     let (slid, from_normal) = (req.slid, req.from_normal);
     let path = req.path.clone().unwrap_or_default();
-    match req.name.as_str() {
-        "align" => Box::pin(async move {
+    match req.params {
+        Params::Align(p) => Box::pin(async move {
             let mut rng = Rng::new(seed);
-            mobot_circuits::align(&*core, &AlignParams::default(), &mut rng)
-                .await
-                .map(|a| variant(&a))
+            mobot_circuits::align(&*core, &p, &mut rng).await.map(|a| variant(&a))
         }),
-        "push-track" => Box::pin(async move {
+        Params::PushTrack(p) => Box::pin(async move {
             let mut rng = Rng::new(seed);
-            mobot_circuits::push_track(&*core, &PushTrackParams::default(), &mut rng)
-                .await
-                .map(|t| variant(&t))
+            mobot_circuits::push_track(&*core, &p, &mut rng).await.map(|t| variant(&t))
         }),
-        "spin" => Box::pin(async move {
-            mobot_circuits::spin(&*core, slid, &SpinParams::default())
-                .await
-                .map(Value::Bool)
+        Params::Spin(p) => Box::pin(async move {
+            mobot_circuits::spin(&*core, slid, &p).await.map(Value::Bool)
         }),
-        "graze" => Box::pin(async move {
-            mobot_circuits::graze(&*core, slid, from_normal, &GrazeParams::default())
+        Params::Graze(p) => Box::pin(async move {
+            mobot_circuits::graze(&*core, slid, from_normal, &p)
                 .await
                 .map(|g| variant(&g))
         }),
-        "prim-push" => Box::pin(async move {
-            mobot_circuits::prim_push(&*core, &PushParams::default(), |_: &MotionStatus| false)
+        Params::PrimPush(p) => Box::pin(async move {
+            mobot_circuits::prim_push(&*core, &p, |_: &MotionStatus| false)
                 .await
                 .map(|o| variant(&o))
         }),
-        "steer" => Box::pin(async move {
+        Params::Steer(p) => Box::pin(async move {
             // Checked at the call.
             let path = Path::new(&path).map_err(|_| MotionError::AxisBusy(mobot_core::bus::Axis::Translation))?;
-            mobot_circuits::steer(&*core, &path, &SteerParams::default())
-                .await
-                .map(|s| {
-                    Value::Steered(
-                        [f64::from(s.pose.x.0), f64::from(s.pose.y.0), f64::from(s.pose.heading.0)],
-                        f64::from(s.max_cross),
-                    )
-                })
+            mobot_circuits::steer(&*core, &path, &p).await.map(|s| {
+                Value::Steered(
+                    [f64::from(s.pose.x.0), f64::from(s.pose.y.0), f64::from(s.pose.heading.0)],
+                    f64::from(s.max_cross),
+                )
+            })
         }),
-        "two-m-theta" => Box::pin(async move {
-            match mobot_circuits::two_m_theta(&*core, &TwoMThetaParams::default(), |_| {}).await {
+        Params::TwoMTheta(p) => Box::pin(async move {
+            match mobot_circuits::two_m_theta(&*core, &p, |_| {}).await {
                 Ok(never) => match never {},
                 Err(e) => Err(e),
             }
         }),
-        "async-online" => Box::pin(async move {
-            match mobot_circuits::async_online(&*core, &AsyncOnlineParams::default()).await {
+        Params::AsyncOnline(p) => Box::pin(async move {
+            let p = AsyncOnlineParams { seed, ..p };
+            match mobot_circuits::async_online(&*core, &p).await {
                 Ok(never) => match never {},
                 Err(e) => Err(e),
             }
         }),
-        _ => Box::pin(async move {
-            let p = PusherParams {
-                push: PushParams::default(),
-                align: AlignParams::default(),
-                seed,
-            };
+        Params::Pusher(p) => Box::pin(async move {
+            let p = PusherParams { seed, ..p };
             match mobot_circuits::pusher(&*core, &p).await {
                 Ok(never) => match never {},
                 Err(e) => Err(e),

@@ -10,8 +10,10 @@ mod errors;
 mod hub;
 mod motion;
 mod object;
+mod params;
 mod result;
 mod robot;
+mod scenario;
 mod sched;
 mod status;
 mod units;
@@ -25,6 +27,22 @@ fn scenarios() -> Vec<&'static str> {
     mobot_sim::builtin::builtins().iter().map(|b| b.name).collect()
 }
 
+/// The seed of item `index` of a run seeded with `seed` (`mobot.sample_seeds`): the derivation
+/// the simulator uses for a robot's own generator, one SplitMix64 step of (seed, index).
+#[pyfunction]
+fn _derive_seed(seed: u64, index: usize) -> u64 {
+    mobot_sim::programs::robot_seed(seed, index)
+}
+
+/// Checks the settings `params` of circuit `name` as `Robot._circuit` would, without running it
+/// (`mobot.protocols.async_online_with(...)` checks at its call).
+#[pyfunction]
+#[pyo3(signature = (name, params = None))]
+fn _check_params(py: Python<'_>, name: &str, params: Option<Bound<'_, pyo3::types::PyDict>>) -> PyResult<()> {
+    circuits::check_name(py, name)?;
+    params::parse(py, name, params.as_ref()).map(|_| ())
+}
+
 /// The native module.
 #[pymodule]
 fn _mobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -35,5 +53,7 @@ fn _mobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<status::Status>()?;
     m.add_class::<result::RunResult>()?;
     m.add_function(wrap_pyfunction!(scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(_derive_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(_check_params, m)?)?;
     Ok(())
 }

@@ -396,7 +396,7 @@ impl Robot {
     /// Runs one of the report's circuits or protocols from Rust on this robot (what
     /// `mobot.circuits` and `mobot.protocols` call): blocks until it ends (the protocols never
     /// do) and returns its outcome.
-    #[pyo3(signature = (name, *, path = None, slid = "left", from_normal = 0.0))]
+    #[pyo3(signature = (name, *, path = None, slid = "left", from_normal = 0.0, params = None))]
     fn _circuit(
         &self,
         py: Python<'_>,
@@ -404,6 +404,7 @@ impl Robot {
         path: Option<Vec<(f32, f32)>>,
         slid: &str,
         from_normal: f32,
+        params: Option<Bound<'_, PyDict>>,
     ) -> PyResult<Py<PyAny>> {
         let slid = match slid {
             "left" => mobot_circuits::Slide::Left,
@@ -411,12 +412,15 @@ impl Robot {
             other => return Err(invalid(py, "slid", format!("must be \"left\" or \"right\", got {other:?}"))),
         };
         check_finite(py, "from_normal", f64::from(from_normal))?;
+        crate::circuits::check_name(py, &name)?;
+        let params = crate::params::parse(py, &name, params.as_ref())?;
         let req = crate::circuits::CircuitReq {
             robot: self.index,
             name,
             path: path.map(|p| p.into_iter().map(|(x, y)| [x, y]).collect()),
             slid,
             from_normal,
+            params,
         };
         crate::circuits::check(py, &req)?;
         if self.h.on_owner() {

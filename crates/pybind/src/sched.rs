@@ -22,6 +22,7 @@ use crate::hub::{Mailbox, Msg, Reply, TaskCtx, set_task};
 use crate::motion::{self, MotionWait};
 use crate::result::{RunResult, Trajectories};
 use crate::robot::Robot;
+use crate::scenario::Goal;
 use crate::world::{Handle, World, WorldCore};
 
 /// What started a task.
@@ -342,10 +343,13 @@ fn order(w: &WorldCore) -> Vec<usize> {
 /// Whether every task ended (a button's action is a task only while it runs: a run does not
 /// wait for presses).
 fn finished(w: &WorldCore) -> bool {
-    w.sched
+    let python_done = w
+        .sched
         .borrow()
         .as_ref()
-        .is_none_or(|s| s.tasks.iter().all(|t| matches!(t.state, State::Done)))
+        .is_none_or(|s| s.tasks.iter().all(|t| matches!(t.state, State::Done)));
+    // and the Rust programs of a scenario, if it started them
+    python_done && w.sim.borrow().runner.finished()
 }
 
 /// The tick loop; returns why the run ended.
@@ -356,6 +360,7 @@ fn drive(
     h: &Handle,
     world: &Py<World>,
     until: Option<&Py<PyAny>>,
+    mut goal: Option<&mut Goal>,
     end: Option<f64>,
     traj: &mut Trajectories,
     mut rec: Option<&mut Recording>,
@@ -364,6 +369,10 @@ fn drive(
         start_button_tasks(py, w, h)?;
         for t in order(w) {
             step_task(py, w, h, t)?;
+        }
+        // A scenario's goal first, as `mobot run` checks it (mobot_sim::session).
+        if let Some(reason) = goal.as_deref().and_then(|g| g.check(&w.sim.borrow().runner)) {
+            return Ok(reason);
         }
         if finished(w) {
             return Ok("finished");
@@ -388,6 +397,9 @@ fn drive(
             return Err(crate::errors::sim_error(py, e));
         }
         let sim = w.sim.borrow();
+        if let Some(g) = goal.as_deref_mut() {
+            g.observe(&sim.runner);
+        }
         traj.sample(&sim);
         if let Some(r) = rec.as_deref_mut() {
             r.record_tick(&sim.runner)
@@ -468,17 +480,32 @@ fn shutdown(py: Python<'_>, w: &WorldCore, h: &Handle) {
 /// An MCAP recording of a run.
 type Recording = mobot_sim::record::Recorder<std::io::BufWriter<std::fs::File>>;
 
+/// What a run is to do (`World.run`'s arguments, resolved).
+pub(crate) struct Plan {
+    /// The Python programs, by robot.
+    pub(crate) programs: Vec<(usize, Py<PyAny>)>,
+    /// `until(world)`.
+    pub(crate) until: Option<Py<PyAny>>,
+    /// When it times out, simulated seconds since the world began.
+    pub(crate) end: Option<f64>,
+    /// Where to record it.
+    pub(crate) record: Option<std::path::PathBuf>,
+    /// The scenario's goal, when the scenario's own programs run to it.
+    pub(crate) goal: Option<Goal>,
+    /// What a recording says it is.
+    pub(crate) meta: mobot_sim::RecordingMeta,
+}
+
 /// `World.run`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn run(
-    py: Python<'_>,
-    world: Py<World>,
-    h: &Handle,
-    programs: Vec<(usize, Py<PyAny>)>,
-    until: Option<Py<PyAny>>,
-    timeout: Option<f64>,
-    record: Option<std::path::PathBuf>,
-) -> PyResult<Py<RunResult>> {
+pub(crate) fn run(py: Python<'_>, world: Py<World>, h: &Handle, plan: Plan) -> PyResult<Py<RunResult>> {
+    let Plan {
+        programs,
+        until,
+        end,
+        record,
+        mut goal,
+        meta,
+    } = plan;
     let core = h.core.bind(py).borrow();
     let w: &WorldCore = &core;
     if w.sched.borrow().is_some() {
@@ -489,18 +516,11 @@ pub(crate) fn run(
     // here, before and after the program threads run.
     let gc = py.import("gc")?;
     gc.call_method0("collect")?;
-    let start = w.sim.borrow().time();
     w.sim.borrow_mut().runner.take_log();
     let mut recorder = match &record {
         None => None,
         Some(path) => {
             let sim = w.sim.borrow();
-            let meta = mobot_sim::record::RecordingMeta {
-                scenario_name: "python".to_string(),
-                scenario_toml: String::new(),
-                seed: sim.runner.world().config().seed,
-                mobot_version: env!("CARGO_PKG_VERSION").to_string(),
-            };
             match mobot_sim::record::Recorder::create(path, &meta, &sim.runner) {
                 Ok(r) => Some(r),
                 Err(e) => return Err(crate::errors::invalid(py, "record", e.to_string())),
@@ -528,7 +548,8 @@ pub(crate) fn run(
             h,
             &world,
             until.as_ref(),
-            timeout.map(|t| start + t),
+            goal.as_mut(),
+            end,
             &mut traj,
             recorder.as_mut(),
         );

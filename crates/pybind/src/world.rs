@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::rc::Rc;
 use std::sync::Arc;
 
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -12,13 +13,14 @@ use mobot_circuits::BumperLayout;
 use mobot_core::Robot as CoreRobot;
 use mobot_sim::runner::{RobotId, Runner};
 use mobot_sim::scenario::Model;
-use mobot_sim::{BodyId, BodyKind, ObjectSpec, Shape, SimBus, WallSpec, WorldConfig};
+use mobot_sim::{BodyId, BodyKind, ObjectSpec, RecordingMeta, Shape, SimBus, WallSpec, WorldConfig};
 
 use crate::errors::{invalid, mobot_error, sim_error, simulation_error, unknown};
 use crate::hub::{AnyBox, Hub, Msg, Op, Reply, current_task, rpc};
 use crate::object::Object;
 use crate::robot::Robot;
-use crate::sched::{self, Sched};
+use crate::scenario::Origin;
+use crate::sched::{self, Sched, Plan};
 use crate::units::{check_finite, mm, pose_from};
 
 /// One robot, as the world keeps it.
@@ -50,6 +52,8 @@ pub(crate) struct Sim {
     pub(crate) floor_friction: f64,
     /// `r.spawn(fn)` outside a run: started with the next run.
     pub(crate) pending: Vec<(usize, Py<PyAny>)>,
+    /// The scenario the world came from, if it did.
+    pub(crate) origin: Option<Origin>,
 }
 
 impl Sim {
@@ -112,6 +116,14 @@ impl Sim {
     /// Simulated seconds.
     pub(crate) fn time(&self) -> f64 {
         self.runner.world().time()
+    }
+
+    /// Notes a change by hand (a robot, object or wall added, a fault injected): the world is
+    /// no longer its scenario as loaded.
+    fn changed(&mut self) {
+        if let Some(o) = &mut self.origin {
+            o.changed = true;
+        }
     }
 }
 
@@ -205,12 +217,15 @@ fn model_spec(py: Python<'_>, model: &str) -> PyResult<mobot_sim::RobotSpec> {
 impl World {
     fn from_scenario(
         py: Python<'_>,
-        scenario: &mobot_sim::scenario::Scenario,
+        source: mobot_sim::session::Source,
         seed: Option<u64>,
         arg: &str,
     ) -> PyResult<World> {
-        let loaded =
-            mobot_sim::load::load(scenario, seed).map_err(|e| invalid(py, arg, e.to_string()))?;
+        let scenario = mobot_sim::scenario::parse(&source.file, &source.text)
+            .map_err(|e| invalid(py, arg, e.to_string()))?;
+        let seed = seed.unwrap_or(scenario.seed);
+        let loaded = mobot_sim::load::load(&scenario, Some(seed))
+            .map_err(|e| invalid(py, arg, e.to_string()))?;
         let names: Vec<String> = loaded.robots.iter().map(|r| r.name.clone()).collect();
         let runner = Runner::from_loaded(loaded).map_err(|e| sim_error(py, e))?;
         let mut sim = Sim {
@@ -219,6 +234,7 @@ impl World {
             objects: Vec::new(),
             floor_friction: scenario.world.floor_friction,
             pending: Vec::new(),
+            origin: None,
         };
         for (i, name) in names.into_iter().enumerate() {
             sim.adopt_robot(name, RobotId(i))?;
@@ -233,6 +249,13 @@ impl World {
             })
             .collect();
         sim.objects = objects;
+        sim.origin = Some(Origin {
+            scenario,
+            text: source.text,
+            seed,
+            started: false,
+            changed: false,
+        });
         World::from_runner(py, sim)
     }
 
@@ -249,6 +272,104 @@ impl World {
                 core,
                 hub: Hub::new(std::thread::current().id()),
             },
+        })
+    }
+
+    /// `run({...})`: the programs given.
+    fn plan_programs(
+        py: Python<'_>,
+        world: &World,
+        programs: &Bound<'_, PyDict>,
+        until: Option<Py<PyAny>>,
+        timeout: Option<f64>,
+        record: Option<PathBuf>,
+    ) -> PyResult<Plan> {
+        let mut progs = Vec::new();
+        for (k, v) in programs.iter() {
+            let index = if let Ok(r) = k.cast::<Robot>() {
+                let r = r.get();
+                if !Arc::ptr_eq(&r.h.hub, &world.h.hub) {
+                    return Err(invalid(py, "programs", format!("robot {:?} is of another world", r.name)));
+                }
+                r.index
+            } else if let Ok(name) = k.extract::<String>() {
+                let core = world.h.core.bind(py).borrow();
+                let sim = core.sim.borrow();
+                sim.robot_index(py, &name)?
+            } else {
+                return Err(invalid(py, "programs", "keys must be robot names or robots"));
+            };
+            if !v.is_callable() {
+                return Err(invalid(py, "programs", "values must be callables program(robot)"));
+            }
+            progs.push((index, v.unbind()));
+        }
+        let core = world.h.core.bind(py).borrow();
+        let sim = core.sim.borrow();
+        let start = sim.time();
+        let scenario_name = match &sim.origin {
+            // Python functions cannot be re-run from a file: the recording says so, and embeds
+            // no scenario, so that `mobot replay --verify` refuses it instead of diverging.
+            Some(o) => format!("{} (Python programs: cannot be re-simulated)", o.scenario.name),
+            None => "python".to_string(),
+        };
+        Ok(Plan {
+            programs: progs,
+            until,
+            end: timeout.map(|t| start + t),
+            record,
+            goal: None,
+            meta: RecordingMeta {
+                scenario_name,
+                scenario_toml: String::new(),
+                seed: sim.runner.world().config().seed,
+                mobot_version: env!("CARGO_PKG_VERSION").to_string(),
+            },
+        })
+    }
+
+    /// `run()`: the scenario's own programs, to its goal.
+    fn plan_scenario(
+        py: Python<'_>,
+        world: &World,
+        until: Option<Py<PyAny>>,
+        timeout: Option<f64>,
+        record: Option<PathBuf>,
+    ) -> PyResult<Plan> {
+        let core = world.h.core.bind(py).borrow();
+        if core.sched.borrow().is_some() {
+            return Err(mobot_error(py, "this world is already running"));
+        }
+        let mut sim = core.sim.borrow_mut();
+        let Some(mut origin) = sim.origin.take() else {
+            return Err(PyTypeError::new_err(
+                "run() needs programs: {robot: program, ...} (only a world from a scenario has \
+                 programs of its own)",
+            ));
+        };
+        // Re-simulable only from the file as loaded, with nothing of Python's in the run.
+        let replayable = origin.pristine(&sim.runner) && sim.pending.is_empty() && until.is_none();
+        let started = origin.start_programs(&mut sim.runner);
+        let goal = match (&until, &started) {
+            (None, Ok(())) => origin.goal(&sim.runner).map_err(|e| sim_error(py, e)),
+            _ => Ok(None),
+        };
+        let end = timeout.map_or(origin.timeout(), |t| sim.time() + t);
+        let meta = RecordingMeta {
+            scenario_name: origin.scenario.name.clone(),
+            scenario_toml: if replayable { origin.text.clone() } else { String::new() },
+            seed: origin.seed,
+            mobot_version: env!("CARGO_PKG_VERSION").to_string(),
+        };
+        sim.origin = Some(origin);
+        started.map_err(|e| simulation_error(py, e))?;
+        Ok(Plan {
+            programs: Vec::new(),
+            until,
+            end: Some(end),
+            record,
+            goal: goal?,
+            meta,
         })
     }
 
@@ -304,22 +425,24 @@ impl World {
                 objects: Vec::new(),
                 floor_friction,
                 pending: Vec::new(),
+                origin: None,
             },
         )
     }
 
-    /// A world from a scenario file (API.md's TOML); `seed` overrides the file's. The robots'
-    /// built-in programs are not started: give `run` programs of your own.
+    /// A world from a scenario file (API.md's TOML); `seed` overrides the file's. `run()`
+    /// without programs runs the file's own programs to its goal, as `mobot run` does; `run`
+    /// with programs runs those instead.
     #[staticmethod]
     #[pyo3(signature = (path, seed = None))]
     fn load(py: Python<'_>, path: PathBuf, seed: Option<u64>) -> PyResult<World> {
-        let scenario = mobot_sim::scenario::load(&path)
+        let source = mobot_sim::session::Source::file(&path)
             .map_err(|e| invalid(py, "path", e.to_string()))?;
-        World::from_scenario(py, &scenario, seed, "path")
+        World::from_scenario(py, source, seed, "path")
     }
 
-    /// The built-in scenario `name` (see `mobot.scenarios()`); `seed` overrides its own. Its
-    /// robots' built-in programs are not started: give `run` programs of your own.
+    /// The built-in scenario `name` (see `mobot.scenarios()`); `seed` overrides its own.
+    /// `run()` without programs runs its own programs to its goal, as `mobot run` does.
     #[staticmethod]
     #[pyo3(signature = (name, seed = None))]
     fn scenario(py: Python<'_>, name: &str, seed: Option<u64>) -> PyResult<World> {
@@ -333,9 +456,11 @@ impl World {
                 ),
             )
         })?;
-        let scenario = mobot_sim::scenario::parse(&format!("builtin:{}", b.name), b.toml)
-            .map_err(|e| invalid(py, "name", e.to_string()))?;
-        World::from_scenario(py, &scenario, seed, "name")
+        let source = mobot_sim::session::Source {
+            file: format!("builtin:{}", b.name),
+            text: b.toml.to_string(),
+        };
+        World::from_scenario(py, source, seed, "name")
     }
 
     /// Adds a robot of `model` ("tommy", "lily", "camel", "pusher") at (x, y) mm facing
@@ -363,6 +488,7 @@ impl World {
                 .add_robot(&n, &spec, pose)
                 .map_err(|e| sim_error(py, e))?;
             sim.adopt_robot(n, id)?;
+            sim.changed();
             Ok(sim.robots.len() - 1)
         })?;
         Ok(self.robot_handle(py, index, name))
@@ -479,6 +605,7 @@ impl World {
                     e => sim_error(py, e),
                 })?;
             sim.objects.push(ObjRec { name: n, body });
+            sim.changed();
             Ok(sim.objects.len() - 1)
         })?;
         Ok(Object {
@@ -514,12 +641,12 @@ impl World {
                 thickness: mm(thickness),
                 friction: 0.5,
             };
-            w.sim
-                .borrow_mut()
-                .runner
+            let mut sim = w.sim.borrow_mut();
+            sim.runner
                 .world_mut()
                 .add_wall(&name, &spec)
                 .map_err(|e| sim_error(py, e))?;
+            sim.changed();
             Ok(())
         })
     }
@@ -589,9 +716,10 @@ impl World {
             ));
         }
         self.h.exec(py, move |py, w| {
-            let sim = w.sim.borrow();
+            let mut sim = w.sim.borrow_mut();
             let i = sim.robot_index(py, &robot)?;
             sim.robots[i].bus.inject_module_reset();
+            sim.changed();
             Ok(())
         })
     }
@@ -616,11 +744,15 @@ impl World {
     /// Runs one program per robot, concurrently and in lockstep, until every task ends
     /// ("finished"), `until(world)` is true ("until") or `timeout` simulated seconds pass
     /// ("timeout"). Keys are robot names or robots; values are `program(robot)`.
-    #[pyo3(signature = (programs, *, until = None, timeout = None, record = None))]
+    ///
+    /// Without programs, a world from a scenario runs the scenario's own programs (Rust, as
+    /// `mobot run` does), until its goal is met ("until") or can no longer be ("strayed"), or
+    /// its timeout (from the world's start); `until` and `timeout` given replace those.
+    #[pyo3(signature = (programs = None, *, until = None, timeout = None, record = None))]
     fn run(
         slf: &Bound<'_, World>,
         py: Python<'_>,
-        programs: &Bound<'_, PyDict>,
+        programs: Option<&Bound<'_, PyDict>>,
         until: Option<Py<PyAny>>,
         timeout: Option<f64>,
         record: Option<PathBuf>,
@@ -638,32 +770,16 @@ impl World {
                 "run() is for the world's own thread (a program can use spawn())",
             ));
         }
-        let mut progs = Vec::new();
-        for (k, v) in programs.iter() {
-            let index = if let Ok(r) = k.cast::<Robot>() {
-                let r = r.get();
-                if !Arc::ptr_eq(&r.h.hub, &world.h.hub) {
-                    return Err(invalid(py, "programs", format!("robot {:?} is of another world", r.name)));
-                }
-                r.index
-            } else if let Ok(name) = k.extract::<String>() {
-                let core = world.h.core.bind(py).borrow();
-                let sim = core.sim.borrow();
-                sim.robot_index(py, &name)?
-            } else {
-                return Err(invalid(py, "programs", "keys must be robot names or robots"));
-            };
-            if !v.is_callable() {
-                return Err(invalid(py, "programs", "values must be callables program(robot)"));
-            }
-            progs.push((index, v.unbind()));
-        }
         if let Some(u) = &until {
             if !u.bind(py).is_callable() {
                 return Err(invalid(py, "until", "must be a callable until(world)"));
             }
         }
-        sched::run(py, slf.clone().unbind(), &world.h, progs, until, timeout, record)
+        let plan = match programs {
+            Some(programs) => World::plan_programs(py, world, programs, until, timeout, record)?,
+            None => World::plan_scenario(py, world, until, timeout, record)?,
+        };
+        sched::run(py, slf.clone().unbind(), &world.h, plan)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

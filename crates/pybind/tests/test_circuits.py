@@ -60,3 +60,48 @@ def test_bad_circuit_arguments() -> None:
         mobot.circuits.spin(r, slid="up")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="name"):
         r._circuit("dance")
+
+
+def test_settings_are_keywords_named_as_the_rust_params() -> None:
+    # approach_vel is align's approach speed: a faster approach meets the face sooner
+    w_slow, r = crate_ahead()
+    assert mobot.circuits.align(r, approach_vel=40) == "square"
+    w_fast, r = crate_ahead()
+    assert mobot.circuits.align(r, approach_vel=160) == "square"
+    assert w_fast.time < w_slow.time
+    # a nested settings struct is a dict of its fields
+    w, r = crate_ahead(heading=0)
+    assert mobot.circuits.push_track(r, angle=20, push={"vel": 120}, break_ticks=5) in (
+        "contact_break",
+        "impediment",
+    )
+
+
+def test_bad_settings_are_named() -> None:
+    w, r = crate_ahead()
+    with pytest.raises(TypeError, match="approach_speed"):
+        mobot.circuits.align(r, approach_speed=100)
+    with pytest.raises(TypeError, match=r"push\.speed"):
+        mobot.circuits.push_track(r, push={"speed": 1})
+    with pytest.raises(TypeError, match="tries"):
+        mobot.circuits.align(r, tries=1.5)
+    with pytest.raises(ValueError, match="angle"):
+        mobot.circuits.push_track(r, angle=float("nan"))
+    with pytest.raises(ValueError, match=r"push\.vel"):
+        mobot.circuits.push_track(r, push={"vel": -1})
+    with pytest.raises(ValueError, match="slide"):
+        mobot.circuits.push_track(r, slide="up")
+    assert w.time == 0  # nothing ran
+
+
+def test_protocol_settings_are_checked_when_the_program_is_made() -> None:
+    with pytest.raises(ValueError, match="cone"):
+        mobot.protocols.async_online_with(cone=-1)
+    with pytest.raises(TypeError, match=r"track\.bogus"):
+        mobot.protocols.async_online_with(track={"bogus": 1})
+    with pytest.raises(TypeError, match="bogus"):
+        mobot.protocols.pusher_with(bogus=1)
+    program = mobot.protocols.pusher_with(push={"vel": 150})
+    w, r = crate_ahead(heading=0)
+    assert w.run({"tommy": program}, timeout=10).reason == "timeout"
+    assert w.object("crate").pose[0] > 800  # it pushed

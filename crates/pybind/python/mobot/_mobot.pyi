@@ -105,6 +105,7 @@ class Robot:
         path: Sequence[tuple[float, float]] | None = None,
         slid: str = "left",
         from_normal: float = 0.0,
+        params: Mapping[str, Any] | None = None,
     ) -> Any: ...
     def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
@@ -198,7 +199,7 @@ class World:
     def step(self, n: int = 1) -> None: ...
     def run(
         self,
-        programs: Mapping[str | Robot, Callable[[Robot], Any]],
+        programs: Mapping[str | Robot, Callable[[Robot], Any]] | None = None,
         *,
         until: Callable[[World], Any] | None = None,
         timeout: float | None = None,
@@ -207,3 +208,9 @@ class World:
 
 def scenarios() -> list[str]:
     """The names of the built-in scenarios."""
+
+def _check_params(name: str, params: Mapping[str, Any] | None = None) -> None:
+    """Checks the settings of circuit `name` as ``Robot._circuit`` would, without running it."""
+
+def _derive_seed(seed: int, index: int) -> int:
+    """The seed of item `index` of a run seeded with `seed` (see ``mobot.sample_seeds``)."""
