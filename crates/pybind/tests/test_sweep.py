@@ -5,7 +5,6 @@ from __future__ import annotations
 import concurrent.futures as cf
 import logging
 import multiprocessing
-import sys
 from typing import Any, Iterator
 
 import cloudpickle
@@ -14,20 +13,16 @@ from distributed import Client, LocalCluster
 
 import mobot
 import sweep_align  # examples/, on the path through conftest
+import sweep_samples
+from sweep_samples import square_unless_three
 
 N_SAMPLES = 6
 
-
-def square_unless_three(x: int) -> int:
-    if x == 3:
-        raise ValueError("three is not allowed")
-    return x * x
-
-
 # Dask's workers receive functions by cloudpickle; by value, they need not import these modules
-# (a user's script or notebook is pickled so too).
+# (a user's script or notebook is pickled so too). A process pool's spawned workers import them
+# by name (they inherit this process's sys.path).
 cloudpickle.register_pickle_by_value(sweep_align)
-cloudpickle.register_pickle_by_value(sys.modules[__name__])
+cloudpickle.register_pickle_by_value(sweep_samples)
 
 
 @pytest.fixture(scope="module")
@@ -111,4 +106,4 @@ def test_a_process_pool_needs_a_picklable_function(pool: cf.Executor) -> None:
     with pytest.raises(TypeError, match="cannot be pickled.*top level of a module"):
         mobot.sweep(lambda x: x, [1], pool)
     with pytest.raises(TypeError, match="config 1"):
-        mobot.sweep(square_unless_three, [1, lambda: 2], pool)
+        mobot.sweep(square_unless_three, [1, lambda: 2], pool)  # type: ignore[arg-type]

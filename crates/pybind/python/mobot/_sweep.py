@@ -92,9 +92,9 @@ def sweep(
     for i, f in enumerate(futures):
         if f.cancelled():
             continue
-        e = f.exception()
-        if e is not None:
-            raise SampleError(i, items[i], e) from e
+        error = f.exception()
+        if error is not None:
+            raise SampleError(i, items[i], error) from error
     return [f.result() for f in futures]
 
 
