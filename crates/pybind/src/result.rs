@@ -49,7 +49,8 @@ impl Trajectories {
 /// The result of `World.run`.
 #[pyclass(module = "mobot._mobot", frozen, get_all)]
 pub struct RunResult {
-    /// `"until"`, `"timeout"` or `"finished"`.
+    /// `"until"`, `"strayed"` (a scenario's goal can no longer be met), `"timeout"` or
+    /// `"finished"`.
     pub reason: &'static str,
     /// Simulated seconds at the end of the run.
     pub time: f64,

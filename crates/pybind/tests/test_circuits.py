@@ -105,3 +105,15 @@ def test_protocol_settings_are_checked_when_the_program_is_made() -> None:
     w, r = crate_ahead(heading=0)
     assert w.run({"tommy": program}, timeout=10).reason == "timeout"
     assert w.object("crate").pose[0] > 800  # it pushed
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["align", "push-track", "spin", "graze", "prim-push", "steer", "two-m-theta", "async-online", "pusher"],
+)
+def test_every_circuit_takes_settings_and_refuses_unknown_ones(name: str) -> None:
+    from mobot._mobot import _check_params
+
+    _check_params(name, {})
+    with pytest.raises(TypeError, match=f"{name}: unknown keyword `nope`"):
+        _check_params(name, {"nope": 1})
