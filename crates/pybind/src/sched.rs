@@ -342,14 +342,15 @@ fn order(w: &WorldCore) -> Vec<usize> {
 
 /// Whether every task ended (a button's action is a task only while it runs: a run does not
 /// wait for presses).
-fn finished(w: &WorldCore) -> bool {
+fn finished(w: &WorldCore, with_rust: bool) -> bool {
     let python_done = w
         .sched
         .borrow()
         .as_ref()
         .is_none_or(|s| s.tasks.iter().all(|t| matches!(t.state, State::Done)));
-    // and the Rust programs of a scenario, if it started them
-    python_done && w.sim.borrow().runner.finished()
+    // and, in a run of a scenario's own programs, those (a run of Python programs ends with
+    // them, even if the scenario's programs started by an earlier run go on)
+    python_done && (!with_rust || w.sim.borrow().runner.finished())
 }
 
 /// The tick loop; returns why the run ended.
@@ -361,6 +362,7 @@ fn drive(
     world: &Py<World>,
     until: Option<&Py<PyAny>>,
     mut goal: Option<&mut Goal>,
+    rust_programs: bool,
     end: Option<f64>,
     traj: &mut Trajectories,
     mut rec: Option<&mut Recording>,
@@ -374,7 +376,7 @@ fn drive(
         if let Some(reason) = goal.as_deref().and_then(|g| g.check(&w.sim.borrow().runner)) {
             return Ok(reason);
         }
-        if finished(w) {
+        if finished(w, rust_programs) {
             return Ok("finished");
         }
         if let Some(u) = until {
@@ -490,6 +492,8 @@ pub(crate) struct Plan {
     pub(crate) end: Option<f64>,
     /// Where to record it.
     pub(crate) record: Option<std::path::PathBuf>,
+    /// The scenario's own programs run (Rust tasks of the runner): the run waits for them.
+    pub(crate) rust_programs: bool,
     /// The scenario's goal, when the scenario's own programs run to it.
     pub(crate) goal: Option<Goal>,
     /// What a recording says it is.
@@ -503,6 +507,7 @@ pub(crate) fn run(py: Python<'_>, world: Py<World>, h: &Handle, plan: Plan) -> P
         until,
         end,
         record,
+        rust_programs,
         mut goal,
         meta,
     } = plan;
@@ -549,6 +554,7 @@ pub(crate) fn run(py: Python<'_>, world: Py<World>, h: &Handle, plan: Plan) -> P
             &world,
             until.as_ref(),
             goal.as_mut(),
+            rust_programs,
             end,
             &mut traj,
             recorder.as_mut(),

@@ -318,6 +318,7 @@ impl World {
             until,
             end: timeout.map(|t| start + t),
             record,
+            rust_programs: false,
             goal: None,
             meta: RecordingMeta {
                 scenario_name,
@@ -368,6 +369,7 @@ impl World {
             until,
             end: Some(end),
             record,
+            rust_programs: true,
             goal: goal?,
             meta,
         })

@@ -63,6 +63,13 @@ def test_programs_given_override_the_scenarios() -> None:
     assert w.object("crate").pose == start
 
 
+def test_a_run_of_python_programs_ends_with_them_while_the_scenarios_go_on() -> None:
+    w = mobot.World.scenario("couch-reorient")
+    assert w.run(timeout=1).reason == "timeout"  # starts the couch's ASYNC-ONLINE programs
+    res = w.run({"lily": lambda r: r.sleep(0.5)})
+    assert res.reason == "finished" and res.time == pytest.approx(1.5)
+
+
 def test_until_and_timeout_given_replace_the_goals() -> None:
     w = mobot.World.scenario("align")
     res = w.run(timeout=0.5)
