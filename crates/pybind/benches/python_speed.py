@@ -6,7 +6,9 @@
      programs stepped by the binding's run loop,
    - ``rust-protocol``: ``mobot.protocols.async_online`` given to ``w.run`` as a program,
    - ``python-loop``: the protocol written in Python, the report's three-line loop calling
-     the Rust circuits (push-track; spin on a contact break, graze on an impediment).
+     the Rust circuits (push-track; spin on a contact break, graze on an impediment),
+   - ``python-predicates``: the whole protocol in Python (``examples/async_online.py``, a port
+     of the Rust one): every motion's predicate a Python function, run every control tick.
    The ratios to ``rust-cli`` are the figures (goal: at most 3x for the Python program).
 2. ``w.step()``: one Python call per control tick against ``w.step(n)`` (one call for n ticks),
    on an empty floor (a cheap tick, so the call's cost shows) and on the couch
@@ -26,10 +28,15 @@ import os
 import pathlib
 import shutil
 import subprocess
+import sys
 import time
 from typing import Callable
 
 import mobot
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
+sys.path.insert(0, str(EXAMPLES))
+import async_online  # noqa: E402  (examples/async_online.py)
 
 SCENARIO = "couch-reorient"
 REPO = pathlib.Path(__file__).resolve().parents[3]
@@ -44,6 +51,12 @@ def python_loop(r: mobot.Robot) -> None:
             mobot.circuits.spin(r, slid="left")
         else:
             mobot.circuits.graze(r, slid="left")
+
+
+def python_predicates(r: mobot.Robot) -> None:
+    """ASYNC-ONLINE written in Python with Python predicates (examples/async_online.py), each
+    robot with its own seed."""
+    async_online.async_online(r, seed=sum(map(ord, r.name)))
 
 
 def timed(run: Callable[[], object]) -> float:
@@ -114,6 +127,7 @@ def main() -> None:
         "rust-in-python": lambda: in_python(None, t),
         "rust-protocol": lambda: in_python(mobot.protocols.async_online, t),
         "python-loop": lambda: in_python(python_loop, t),
+        "python-predicates": lambda: in_python(python_predicates, t),
     }
     best = {name: float("inf") for name in runs}
     turned = {}
@@ -124,7 +138,7 @@ def main() -> None:
     print(f"ASYNC-ONLINE, {SCENARIO}, {t:g} simulated s, best of {args.repeat}:")
     for name, wall in best.items():
         print(
-            f"  {name:15} {wall:7.3f} s wall  {t / wall:7.1f}x real time  "
+            f"  {name:17} {wall:7.3f} s wall  {t / wall:7.1f}x real time  "
             f"{wall / best['rust-cli']:5.2f}x rust-cli   couch turned {turned[name]:7.1f} deg"
         )
     for label, make, ticks in (
