@@ -32,11 +32,18 @@
 //! - [`protocols::async_online`](mod@protocols::async_online): Protocol ASYNC-ONLINE (section
 //!   5.2, Figure 6b): push-track, spin and graze, the same program on any number of robots,
 //!   reorienting the object one way ([`async_online()`]).
+//! - [`protocols::two_m_communicating`](mod@protocols::two_m_communicating): footnote 2's
+//!   alternative to 2Mθ, two robots that exchange what they sense at their points of contact
+//!   over a [`Link`] ([`two_m_communicating()`]); the only circuit here that communicates.
+//! - [`graph`](mod@graph): every circuit as the report's graph (section 3, Figures 3 and 8):
+//!   sensors, computations and actuators as vertices, data paths as edges, exported as DOT.
 #![no_std]
 
 pub mod align;
 pub mod contact;
+pub mod graph;
 pub mod graze;
+pub mod link;
 pub mod prim_push;
 pub mod protocols;
 pub mod push_track;
@@ -47,12 +54,15 @@ pub mod steer;
 
 pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};
+pub use graph::{Capability, CapabilitySet, CircuitGraph, Edge, Vertex, VertexKind};
 pub use graze::{GrazeParams, Grazed, graze};
+pub use link::{Link, MESSAGE_BITS, MESSAGE_BYTES, Message};
 pub use prim_push::{PushParams, prim_push};
 pub use protocols::{AsyncOnlineParams, AsyncStep, async_online, async_online_observed};
 pub use protocols::{
     PusherParams, PusherSteererParams, Role, Traded, pusher, pusher_steerer, steerer,
 };
+pub use protocols::{Reading, TwoMCommunicatingParams, two_m_communicating};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use push_track::{PushTrackParams, Slide, Tracked, push_track};
 pub use rng::Rng;
