@@ -5,3 +5,6 @@
 //! measuring the relative volume" (section 3). This crate makes that measurement: Monte Carlo
 //! estimates over documented configuration spaces, resource accounting in the sense of the
 //! report's information invariants, and each circuit's graph (Figures 3 and 8).
+
+pub mod graph_svg;
+pub mod resources;
