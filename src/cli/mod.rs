@@ -1,10 +1,12 @@
 //! The command line: arguments (clap), one module per command, and the exit codes of API.md:
 //! 0 success, 1 the goal was not met (or a replay diverged), 2 bad input.
 
+mod graph;
 mod json;
 mod progress;
 mod render;
 mod replay;
+mod resources;
 mod run;
 mod scenarios;
 
@@ -45,6 +47,12 @@ enum Command {
         #[arg(short = 'o', long = "output", value_name = "OUT")]
         output: PathBuf,
     },
+    /// A circuit's graph (sensors, computations, actuators, data paths): DOT on stdout, or
+    /// --dot / --svg files.
+    Graph(graph::GraphArgs),
+    /// Each circuit's resources, measured: sensors read, bits communicated, retained state,
+    /// computation per tick.
+    Resources(resources::ResourcesArgs),
 }
 
 /// How a command failed, and so the exit status.
@@ -67,6 +75,8 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Replay { file, verify } => replay::replay(&file, verify),
         Command::Render { file, output } => render::render(&file, &output),
+        Command::Graph(args) => graph::graph(&args),
+        Command::Resources(args) => resources::resources(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
