@@ -102,15 +102,19 @@ fn parse(dot: &str) -> Digraph {
         }
     };
     let sym = |i: &mut usize, s: &str| {
-        assert_eq!(t[*i], Tok::Sym(match s {
-            "{" => "{",
-            "}" => "}",
-            "[" => "[",
-            "]" => "]",
-            "=" => "=",
-            ";" => ";",
-            _ => "->",
-        }), "at token {i}");
+        assert_eq!(
+            t[*i],
+            Tok::Sym(match s {
+                "{" => "{",
+                "}" => "}",
+                "[" => "[",
+                "]" => "]",
+                "=" => "=",
+                ";" => ";",
+                _ => "->",
+            }),
+            "at token {i}"
+        );
         *i += 1;
     };
     assert_eq!(id(&mut i), "digraph");
@@ -248,7 +252,10 @@ fn resources_json_has_a_row_per_circuit_and_only_the_variant_communicates() {
     assert!(o.status.success(), "{o:?}");
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let rows = v["circuits"].as_array().unwrap();
-    let names: Vec<&str> = rows.iter().map(|r| r["circuit"].as_str().unwrap()).collect();
+    let names: Vec<&str> = rows
+        .iter()
+        .map(|r| r["circuit"].as_str().unwrap())
+        .collect();
     assert_eq!(names, CircuitGraph::names().collect::<Vec<_>>());
     for r in rows {
         let name = r["circuit"].as_str().unwrap();
@@ -259,7 +266,10 @@ fn resources_json_has_a_row_per_circuit_and_only_the_variant_communicates() {
             assert_eq!(bits, 0, "{name} has no link");
         }
         assert!(r["state_bytes"].as_u64().unwrap() > 0, "{name}");
-        assert!(r["calls_per_tick"]["mean"].as_f64().unwrap() > 0.0, "{name}");
+        assert!(
+            r["calls_per_tick"]["mean"].as_f64().unwrap() > 0.0,
+            "{name}"
+        );
         // The measured sensors are the graph's.
         let g = CircuitGraph::by_name(name).unwrap();
         let sensors: Vec<&str> = r["sensors"]

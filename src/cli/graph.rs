@@ -55,9 +55,8 @@ pub fn graph(args: &GraphArgs) -> Result<(), Failure> {
 }
 
 fn write(path: &Path, text: &str) -> Result<(), Failure> {
-    std::fs::write(path, text).map_err(|e| {
-        Failure::BadInput(format!("cannot write {}: {e}", path.display()))
-    })?;
+    std::fs::write(path, text)
+        .map_err(|e| Failure::BadInput(format!("cannot write {}: {e}", path.display())))?;
     eprintln!("wrote {}", path.display());
     Ok(())
 }

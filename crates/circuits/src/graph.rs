@@ -146,7 +146,9 @@ impl CapabilitySet {
 
     /// The members, in [`Capability::ALL`] order.
     pub fn iter(self) -> impl Iterator<Item = Capability> {
-        Capability::ALL.into_iter().filter(move |c| self.contains(*c))
+        Capability::ALL
+            .into_iter()
+            .filter(move |c| self.contains(*c))
     }
 }
 
@@ -768,7 +770,12 @@ mod tests {
     fn every_edge_joins_two_vertices_of_its_graph_and_names_are_unique() {
         for g in CircuitGraph::all() {
             for e in g.edges {
-                assert!(g.vertex(e.from).is_some(), "{}: no vertex {:?}", g.name, e.from);
+                assert!(
+                    g.vertex(e.from).is_some(),
+                    "{}: no vertex {:?}",
+                    g.name,
+                    e.from
+                );
                 assert!(g.vertex(e.to).is_some(), "{}: no vertex {:?}", g.name, e.to);
                 assert!(!e.label.is_empty(), "{}: unlabelled edge", g.name);
             }

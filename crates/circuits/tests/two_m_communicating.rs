@@ -25,8 +25,8 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use mobot_circuits::{
-    Link, MESSAGE_BITS, Message, PushParams, Rng, Shift, TwoMCommunicatingParams,
-    TwoMThetaParams, two_m_communicating, two_m_theta,
+    Link, MESSAGE_BITS, Message, PushParams, Rng, Shift, TwoMCommunicatingParams, TwoMThetaParams,
+    two_m_communicating, two_m_theta,
 };
 use mobot_sim::runner::Runner;
 use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
@@ -40,10 +40,13 @@ const MAX_HEADING_DEG: f64 = 5.0;
 const MAX_DRIFT_MM: f64 = 150.0;
 const TIME_LIMIT: f64 = 110.0;
 
+/// Messages on their way one way.
+type Queue = Rc<RefCell<VecDeque<Message>>>;
+
 /// One end of an in-memory link: a queue each way, shared by the two robots' tasks.
 struct MemoryLink {
-    outbox: Rc<RefCell<VecDeque<Message>>>,
-    inbox: Rc<RefCell<VecDeque<Message>>>,
+    outbox: Queue,
+    inbox: Queue,
     bits: Rc<Cell<u64>>,
 }
 
@@ -66,8 +69,7 @@ impl Link for MemoryLink {
 }
 
 fn link_pair(bits: &Rc<Cell<u64>>) -> (MemoryLink, MemoryLink) {
-    let (a, b): (Rc<RefCell<VecDeque<Message>>>, Rc<RefCell<VecDeque<Message>>>) =
-        (Rc::default(), Rc::default());
+    let (a, b): (Queue, Queue) = (Rc::default(), Rc::default());
     (
         MemoryLink {
             outbox: a.clone(),
@@ -180,10 +182,8 @@ fn run(seed: u64, policy: Policy) -> Run {
                         base,
                         ..TwoMCommunicatingParams::default()
                     };
-                    two_m_communicating(&r, &mut link, place, &p, |_| {
-                        count.set(count.get() + 1)
-                    })
-                    .await
+                    two_m_communicating(&r, &mut link, place, &p, |_| count.set(count.get() + 1))
+                        .await
                 })
                 .unwrap()
             }
@@ -281,7 +281,10 @@ fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
     let a = summarise("2Mθ", &silent);
     let b = summarise("2M-communicating", &talking);
     let n = talking.len();
-    assert!(b * 10 >= 7 * n, "communicating: {b}/{n} succeeded (2Mθ: {a}/{n})");
+    assert!(
+        b * 10 >= 7 * n,
+        "communicating: {b}/{n} succeeded (2Mθ: {a}/{n})"
+    );
     assert!(
         talking.iter().all(|r| r.bits > 0),
         "every communicating run sends bits"

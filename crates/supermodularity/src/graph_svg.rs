@@ -163,7 +163,7 @@ pub fn svg(g: &CircuitGraph) -> String {
     for (i, c) in col.iter().enumerate() {
         members[*c].push(i);
     }
-    for c in 0..ncols {
+    for (c, column) in members.iter_mut().enumerate() {
         if c > 0 {
             let key = |i: usize| {
                 let preds: Vec<f64> = g
@@ -180,11 +180,11 @@ pub fn svg(g: &CircuitGraph) -> String {
                     preds.iter().sum::<f64>() / preds.len() as f64
                 }
             };
-            let mut keyed: Vec<(f64, usize)> = members[c].iter().map(|&i| (key(i), i)).collect();
+            let mut keyed: Vec<(f64, usize)> = column.iter().map(|&i| (key(i), i)).collect();
             keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            members[c] = keyed.into_iter().map(|(_, i)| i).collect();
+            *column = keyed.into_iter().map(|(_, i)| i).collect();
         }
-        for (r, &i) in members[c].iter().enumerate() {
+        for (r, &i) in column.iter().enumerate() {
             row[i] = r as f64;
         }
     }
@@ -193,12 +193,7 @@ pub fn svg(g: &CircuitGraph) -> String {
     // Columns: as wide as their widest vertex; the gap after a column fits the longest label
     // of the edges that leave it.
     let col_w: Vec<f64> = (0..ncols)
-        .map(|c| {
-            members[c]
-                .iter()
-                .map(|&i| width_of(i))
-                .fold(0.0, f64::max)
-        })
+        .map(|c| members[c].iter().map(|&i| width_of(i)).fold(0.0, f64::max))
         .collect();
     let gap: Vec<f64> = (0..ncols)
         .map(|c| {
@@ -274,16 +269,30 @@ pub fn svg(g: &CircuitGraph) -> String {
             vec![[(x1, y1), (x1 + dx, y1), (x2 - dx, y2), (x2, y2)]]
         } else if col[b] > col[a] {
             let below = y2 >= y1;
-            let base = if below { y1 + ROW / 2.0 } else { y1 - ROW / 2.0 };
+            let base = if below {
+                y1 + ROW / 2.0
+            } else {
+                y1 - ROW / 2.0
+            };
             let key = (base.round() as i64, below);
             let used = lanes.iter().filter(|k| **k == key).count() as f64;
             lanes.push(key);
             let lane = base + if below { 4.0 * used } else { -4.0 * used };
             let (la, lb) = (x1 + gap[col[a]] / 2.0, x2 - gap[col[b] - 1] / 2.0);
             vec![
-                [(x1, y1), ((x1 + la) / 2.0, y1), ((x1 + la) / 2.0, lane), (la, lane)],
+                [
+                    (x1, y1),
+                    ((x1 + la) / 2.0, y1),
+                    ((x1 + la) / 2.0, lane),
+                    (la, lane),
+                ],
                 [(la, lane), (la, lane), (lb, lane), (lb, lane)],
-                [(lb, lane), ((lb + x2) / 2.0, lane), ((lb + x2) / 2.0, y2), (x2, y2)],
+                [
+                    (lb, lane),
+                    ((lb + x2) / 2.0, lane),
+                    ((lb + x2) / 2.0, y2),
+                    (x2, y2),
+                ],
             ]
         } else {
             let (sx, sy) = (pa.x + pa.w / 2.0, pa.y + NODE_H);
@@ -409,7 +418,11 @@ mod tests {
             let s = svg(g);
             assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
             for v in g.vertices {
-                assert!(s.contains(&format!(">{}</text>", escape(v.name))), "{}", v.name);
+                assert!(
+                    s.contains(&format!(">{}</text>", escape(v.name))),
+                    "{}",
+                    v.name
+                );
             }
         }
     }

@@ -1,5 +1,5 @@
 //! Resource accounting in the sense of the report's information invariants (section 3,
-//! [Don95]): for each circuit, what it senses, what it communicates, what it remembers and how
+//! \[Don95\]): for each circuit, what it senses, what it communicates, what it remembers and how
 //! much it computes, measured by running it in the simulator, not declared.
 //!
 //! Each circuit runs in a short seeded scene of its own ([`measure`]) on a robot whose bus is a
@@ -37,14 +37,14 @@ use std::rc::Rc;
 use mobot_circuits::graph::{Capability, CapabilitySet, CircuitGraph, VertexKind};
 use mobot_circuits::link::{Link, MESSAGE_BITS, Message};
 use mobot_circuits::{
-    AlignParams, AsyncOnlineParams, GrazeParams, Path, PushParams, PushTrackParams,
-    PusherParams, PusherSteererParams, Rng, Role, Shift, Slide, SpinParams, SteerParams,
-    TwoMCommunicatingParams, TwoMThetaParams, align, async_online, graze, prim_push, push_track,
-    pusher, pusher_steerer, spin, spr, steer, steerer, two_m_communicating, two_m_theta,
+    AlignParams, AsyncOnlineParams, GrazeParams, Path, PushParams, PushTrackParams, PusherParams,
+    PusherSteererParams, Rng, Role, Shift, Slide, SpinParams, SteerParams, TwoMCommunicatingParams,
+    TwoMThetaParams, align, async_online, graze, prim_push, push_track, pusher, pusher_steerer,
+    spin, spr, steer, steerer, two_m_communicating, two_m_theta,
 };
 use mobot_core::bus::{
-    Axis, AxisStatus, BumperMask, BumperRing, BumperShape, Buttons, Clock, Color, Drive,
-    ErrorType, Leds, Odometry, Param, Pose as CorePose, SonarRing, Wheelbase,
+    Axis, AxisStatus, BumperMask, BumperRing, BumperShape, Buttons, Clock, Color, Drive, ErrorType,
+    Leds, Odometry, Param, Pose as CorePose, SonarRing, Wheelbase,
 };
 use mobot_core::units::{ButtonId, Degrees, Instant, LedId, Millimetres, SonarId, SwitchId};
 use mobot_core::{MotionError, MotionStatus, Robot};
@@ -412,7 +412,10 @@ impl Probe {
     }
 
     fn used(&self) -> CapabilitySet {
-        let link = self.link.as_ref().map_or(CapabilitySet::EMPTY, |l| l.used());
+        let link = self
+            .link
+            .as_ref()
+            .map_or(CapabilitySet::EMPTY, |l| l.used());
         self.robot.with_bus(|b| b.inner().used()).union(link)
     }
 
@@ -487,9 +490,7 @@ impl Scene {
         let robot = Rc::new(Robot::new(CountingBus::new(bus)));
         let state = Rc::new(Cell::new(0));
         let fut = program(robot.clone(), state.clone());
-        self.run
-            .spawn(id, move |_| fut)
-            .expect("the robot exists");
+        self.run.spawn(id, move |_| fut).expect("the robot exists");
         self.probes.push(Probe {
             id,
             robot,
@@ -799,9 +800,10 @@ pub fn measure(circuit: &str, seed: u64) -> Result<Resources, UnknownCircuit> {
             } else {
                 s.spawn(front, None, steering);
                 s.run
-                    .spawn(rear, move |r| async move {
-                        pusher(&r, &pp).await.map(|_| ())
-                    })
+                    .spawn(
+                        rear,
+                        move |r| async move { pusher(&r, &pp).await.map(|_| ()) },
+                    )
                     .expect("the robot exists");
             }
             s
@@ -884,8 +886,11 @@ pub fn measure(circuit: &str, seed: u64) -> Result<Resources, UnknownCircuit> {
                         },
                         ..TwoMCommunicatingParams::default()
                     };
-                    sized(two_m_communicating(&r, &mut link, place, &p, |_| {}), &state)
-                        .await?;
+                    sized(
+                        two_m_communicating(&r, &mut link, place, &p, |_| {}),
+                        &state,
+                    )
+                    .await?;
                     Ok(())
                 });
             }

@@ -11,5 +11,5 @@ pub use async_online::{AsyncOnlineParams, AsyncStep, async_online, async_online_
 pub use pusher_steerer::{
     PusherParams, PusherSteererParams, Role, Traded, pusher, pusher_steerer, steerer,
 };
-pub use two_m_theta::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use two_m_communicating::{Reading, State, TwoMCommunicatingParams, two_m_communicating};
+pub use two_m_theta::{Shift, TwoMThetaParams, shift, two_m_theta};
