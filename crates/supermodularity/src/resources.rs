@@ -506,7 +506,11 @@ impl Scene {
     fn measure(mut self, circuit: &'static str) -> Resources {
         let (mut calls, mut preds, mut ticks) = (Samples::default(), Samples::default(), 0u64);
         let mut counted_seconds = 0.0;
-        while self.run.world().time() < self.limit && !self.run.finished() {
+        // Until every measured robot's program ended (the others may go on for ever), or the
+        // time limit.
+        while self.run.world().time() < self.limit
+            && !self.probes.iter().all(|p| ended(&self.run, p.id))
+        {
             // A robot counts this tick if it counted at its start or end and is still running.
             let run = &self.run;
             let counting: Vec<bool> = self
@@ -740,7 +744,7 @@ pub fn measure(circuit: &str, seed: u64) -> Result<Resources, UnknownCircuit> {
         // A Steerer on the leading face and a Pusher (measured for "pusher") on the trailing
         // face of a 20 kg box (tests/pusher_steerer_scene), 1.5 m straight.
         "steer" | "steerer" | "pusher" => {
-            let mut s = Scene::new(seed, 40.0);
+            let mut s = Scene::new(seed, if name == "pusher" { 20.0 } else { 40.0 });
             let mut spec = ObjectSpec::new(
                 Shape::Box {
                     width: 0.6,
@@ -896,9 +900,9 @@ pub fn measure(circuit: &str, seed: u64) -> Result<Resources, UnknownCircuit> {
             }
             s
         }
-        // Two robots on opposite long faces of the couch, 60 s.
+        // Two robots on opposite long faces of the couch, 40 s.
         "async-online" => {
-            let mut s = Scene::new(seed, 60.0);
+            let mut s = Scene::new(seed, 40.0);
             s.add_object(&ObjectSpec::new(Shape::Couch, 25.0), Pose::default());
             let off = COUCH_SIZE[1] / 2.0 + R + 0.001;
             let a = s.add_robot(Pose {
