@@ -5,3 +5,16 @@
 //! measuring the relative volume" (section 3). This crate makes that measurement: Monte Carlo
 //! estimates over documented configuration spaces, resource accounting in the sense of the
 //! report's information invariants, and each circuit's graph (Figures 3 and 8).
+//!
+//! The measurement: [`spaces`] has one configuration space and one specification of "functions
+//! correctly" per circuit; [`measure`](mod@measure) draws samples from a space in parallel and
+//! estimates the fraction that succeeds with a [`wilson`] interval; [`order`] reads Figure 10's
+//! partial order off the intervals and draws it.
+
+pub mod measure;
+pub mod model;
+pub mod order;
+pub mod scene;
+pub mod seed;
+pub mod spaces;
+pub mod wilson;

@@ -1,0 +1,160 @@
+//! `(align)`'s space: the robot anywhere in front of any face of a box, heading at the face
+//! from up to 60° off its normal.
+//!
+//! # Relocation
+//!
+//! "(align) adapts to the surface normal to determine the heading of the robot no matter where
+//! the robot is located" (section 5.1.1). Relocating it is putting the robot somewhere else in
+//! front of the object: another face (the box is 600 × 1200 mm, so a short or a long face), another
+//! point along it, another distance and approach angle, another robot model, another object
+//! (mass and friction, [`SURFACE_RANGES`](crate::scene::SURFACE_RANGES)), and, with probability
+//! one half, a second robot of the same model aligning on another face at the same time.
+//!
+//! The ranges, and why: the point where the robot's heading meets the face (the *aim*) is
+//! uniform over the face less the robot's half-width at each end, and the approach angle uniform
+//! in ±60°: align's precondition is a face straight ahead, and the report's robots find it with
+//! a forward guarded move, so a heading that misses the face altogether is outside the circuit's
+//! domain, not a relocation of it. The robot's outline starts 20-400 mm from the face.
+//!
+//! # Specification
+//!
+//! Within 60 simulated seconds align ends square, and the robot's heading (world truth) is
+//! within the model's bound atan(δ/w) (about 3°, [`Model::align_bound`]) of the normal of the
+//! face it ends at, with the robot touching the box (its centre no further from the box than its
+//! front reach plus 30 mm).
+//!
+//! # Measured
+//!
+//! See the crate's `tests/figure_10.rs` and BENCHMARKS.md.
+
+use mobot_circuits::{AlignParams, Aligned, Rng, align};
+use mobot_sim::{Pose, Shape};
+
+use crate::model::Model;
+use crate::scene::{self, Contact, Surface};
+use crate::seed::Draw;
+use crate::spaces::Trial;
+
+/// The box: 600 mm along x, 1200 mm along y.
+pub const BOX: [f64; 2] = [0.6, 1.2];
+/// Simulated seconds allowed.
+pub const LIMIT: f64 = 60.0;
+/// Samples by default.
+pub const DEFAULT_SAMPLES: u64 = 100;
+
+/// The space in words.
+pub const SPACE: &str = "a 600 x 1200 mm box; the robot in front of any face (aim point uniform \
+along the face less half a robot width at each end), heading at it from -60..60 deg off its normal, \
+its outline 20-400 mm from the face; with probability 1/2 a second robot aligning on another face; \
+object as every space (mass 10-30 kg, floor mu_s 0.3-0.6, mu_c 0.1-0.9, centre of friction within a \
+quarter side)";
+
+/// The specification in words.
+pub const SPEC: &str = "within 60 s align ends square, the robot touching the box with its \
+heading within the model's atan(delta/w) bound (about 3 deg) of the face normal";
+
+/// One sample's configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    /// The sample's seed (world and circuits are seeded from it).
+    pub seed: u64,
+    /// The robot model.
+    pub model: Model,
+    /// The box's mass and friction.
+    pub surface: Surface,
+    /// Which face (see [`scene`]).
+    pub face: usize,
+    /// Where the heading meets the face, metres along it to the robot's left of its middle.
+    pub aim: f64,
+    /// Heading off the face's inward normal, radians.
+    pub approach: f64,
+    /// Clearance between the robot's outline and the face, metres.
+    pub gap: f64,
+    /// A second robot, in contact square to another face, also running align.
+    pub other: Option<Contact>,
+}
+
+impl Config {
+    /// Draws the configuration of the sample seeded `seed`.
+    pub fn draw(seed: u64, model: Model) -> Self {
+        let mut d = Draw::new(seed);
+        let surface = Surface::draw(&mut d, BOX);
+        let face = d.below(4) as usize;
+        let half = scene::faces(BOX)[face].half;
+        let margin = model.reach_toward(std::f64::consts::FRAC_PI_2);
+        let aim = d.uniform(-(half - margin), half - margin);
+        let approach = d.uniform(-60.0, 60.0).to_radians();
+        let gap = d.uniform(0.02, 0.40);
+        let mut config = Config {
+            seed,
+            model,
+            surface,
+            face,
+            aim,
+            approach,
+            gap,
+            other: None,
+        };
+        if d.chance(0.5) {
+            let p = config.start();
+            config.other = scene::draw_contacts(&mut d, BOX, model, 1, &[[p.x, p.y]])
+                .into_iter()
+                .next();
+        }
+        config
+    }
+
+    /// The robot's starting pose (object frame = world frame: the box starts at the origin).
+    pub fn start(&self) -> Pose {
+        let standoff = self.model.reach_toward(self.approach) + self.gap;
+        let along = self.aim - standoff * self.approach.tan();
+        scene::faces(BOX)[self.face].robot_pose(along, standoff, self.approach)
+    }
+
+    /// Runs the sample and judges it.
+    pub fn run(&self) -> Trial {
+        let (mut run, object) = scene::world_with_object(
+            self.seed,
+            Shape::Box { width: BOX[0], depth: BOX[1] },
+            &self.surface,
+            Pose::default(),
+        );
+        let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
+        let seed = self.seed;
+        let outcome = scene::spawn_keeping(&mut run, robot, move |r| async move {
+            align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0xA11E)).await
+        });
+        if let Some(c) = self.other {
+            let pose = scene::faces(BOX)[c.face].robot_pose(c.along, scene::contact_standoff(self.model), 0.0);
+            let other = scene::add_robot(&mut run, "other", self.model, pose);
+            scene::spawn_keeping(&mut run, other, move |r| async move {
+                align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0x07E4)).await
+            });
+        }
+        run.run_for(LIMIT).expect("the simulation runs");
+        let at = scene::robot_in_object(&run, robot, object);
+        let off = scene::off_square(at).to_degrees();
+        let touching = scene::outside_rectangle(BOX, at) <= self.model.reach_toward(0.0) + 0.03;
+        let square = matches!(outcome.get(), Some(Aligned::Square { .. }));
+        let bound = self.model.align_bound().to_degrees();
+        Trial {
+            success: square && touching && off.abs() <= bound,
+            value: off.abs(),
+            detail: format!(
+                "face {} aim {:+.3} m from {:+.1}° gap {:.3} m, {} kg μs {:.2} μc {:.2}{}: {:?}, final {:+.2}° (bound {:.2}°){}",
+                self.face,
+                self.aim,
+                self.approach.to_degrees(),
+                self.gap,
+                self.surface.mass.round(),
+                self.surface.floor_friction,
+                self.surface.surface_friction,
+                if self.other.is_some() { ", with another" } else { "" },
+                outcome.get(),
+                off,
+                bound,
+                if touching { "" } else { ", not touching" },
+            ),
+        }
+    }
+}
