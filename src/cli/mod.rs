@@ -7,6 +7,7 @@ mod render;
 mod replay;
 mod run;
 mod scenarios;
+mod supermodularity;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -45,6 +46,9 @@ enum Command {
         #[arg(short = 'o', long = "output", value_name = "OUT")]
         output: PathBuf,
     },
+    /// Measure the fraction of a circuit's configuration space in which it functions correctly
+    /// (report section 3, Figure 10), with its 95% Wilson interval.
+    Supermodularity(supermodularity::SupermodularityArgs),
 }
 
 /// How a command failed, and so the exit status.
@@ -67,6 +71,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Replay { file, verify } => replay::replay(&file, verify),
         Command::Render { file, output } => render::render(&file, &output),
+        Command::Supermodularity(args) => supermodularity::supermodularity(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

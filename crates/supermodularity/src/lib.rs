@@ -10,6 +10,25 @@
 //! correctly" per circuit; [`measure`](mod@measure) draws samples from a space in parallel and
 //! estimates the fraction that succeeds with a [`wilson`] interval; [`order`] reads Figure 10's
 //! partial order off the intervals and draws it.
+//!
+//! Measured 2026-12-12 (`mobot supermodularity all`: seed 0, each circuit's default sample
+//! count, TOMMY and LILY in turn; the crate's `tests/figure_10.rs` asserts the order):
+//!
+//! | circuit | functioned correctly | 95 % Wilson interval |
+//! |---|---|---|
+//! | prim-push | 42/100 | [0.33, 0.52] |
+//! | push-track | 74/100 | [0.65, 0.82] |
+//! | align | 99/100 | [0.95, 1.00] |
+//! | ASYNC-ONLINE | 40/40 | [0.91, 1.00] |
+//!
+//! Figure 10's order comes out with non-overlapping intervals: prim-push < push-track < align,
+//! ASYNC-ONLINE (the last two overlap: the report does not order them either). Each space's
+//! module says what failed and why.
+//!
+//! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
+//! are 0.40 [0.33, 0.48], 0.71 [0.63, 0.77], 0.93 [0.88, 0.96] and 0.85 [0.74, 0.92]: CAMEL
+//! brings ASYNC-ONLINE down to 11/20, and its interval then overlaps push-track's. The order is
+//! the report's on its ring robots, not across the TOMMY → CAMEL relocation.
 
 pub mod measure;
 pub mod model;

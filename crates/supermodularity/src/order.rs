@@ -100,3 +100,42 @@ pub fn svg(ms: &[Measurement]) -> String {
     s.push_str("</svg>\n");
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::measure::{Options, Sample, summarise};
+    use crate::model::Models;
+    use crate::spaces::{Circuit, Trial};
+
+    /// A measurement of `circuit` with `k` of `n` samples succeeding.
+    fn measured(circuit: Circuit, k: u64, n: u64) -> Measurement {
+        let options = Options { samples: n, jobs: 1, seed: 0, models: Models::Ring };
+        let samples = (0..n)
+            .map(|i| Sample {
+                index: i,
+                seed: i,
+                model: options.models.for_sample(i),
+                trial: Trial { success: i < k, value: 0.0, detail: String::new() },
+            })
+            .collect();
+        summarise(circuit, options, samples)
+    }
+
+    #[test]
+    fn a_chain_keeps_only_its_covering_arrows_and_overlaps_have_none() {
+        let ms = [
+            measured(Circuit::PrimPush, 40, 100),
+            measured(Circuit::PushTrack, 75, 100),
+            measured(Circuit::Align, 99, 100),
+            measured(Circuit::AsyncOnline, 40, 40),
+        ];
+        // align and ASYNC-ONLINE overlap: both cover push-track, neither is above the other;
+        // prim-push → align is implied through push-track, so not drawn.
+        assert_eq!(covering_pairs(&ms), vec![(0, 1), (1, 2), (1, 3)]);
+        let picture = svg(&ms);
+        assert_eq!(picture.matches("marker-end").count(), 3);
+        assert_eq!(picture.matches("<circle").count(), 4);
+        assert!(picture.contains("prim-push 40/100") && picture.contains("async-online 40/40"));
+    }
+}

@@ -25,7 +25,12 @@
 //!
 //! # Measured
 //!
-//! See the crate's `tests/figure_10.rs` and BENCHMARKS.md.
+//! 2026-12-12, seed 0 (`mobot supermodularity align`, 100 samples, TOMMY and LILY in turn):
+//! **99/100 = 0.99, 95 % interval [0.95, 1.00]** (TOMMY 49/50, LILY 50/50). The one failure
+//! (sample 40) is a robot near a corner of a long face, 54° off, with a second robot on the box:
+//! align *reported* square after four reacquires but stood 21° off the face (world truth), which
+//! is why the specification does not trust the circuit's own word. With CAMEL too (`--model
+//! any --samples 150`): 140/150 = 0.93 [0.88, 0.96]; TOMMY 49/50, LILY 47/50, CAMEL 44/50.
 
 use mobot_circuits::{AlignParams, Aligned, Rng, align};
 use mobot_sim::{Pose, Shape};

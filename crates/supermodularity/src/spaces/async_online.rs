@@ -21,13 +21,23 @@
 //! minutes of simulation per run, too dear for hundreds of samples. An eighth of a turn is where
 //! the protocol has already had to go through its hard part: a first push-track from a
 //! random start, usually a spin or a graze, and the friction-cone sensor where a robot starts on
-//! the wrong half of a face; 120 s is about four times the mean time to 45°. It takes a fifth
-//! as many samples by default as the single-robot circuits, which still separates its interval
-//! from push-track's when both come out as measured.
+//! the wrong half of a face; 120 s is about four times the mean time to 45° at the couch test's
+//! rate. It takes 40 samples by default against the single-robot circuits' 100: with every sample
+//! succeeding that is the interval [0.91, 1], already clear of push-track's (upper bound 0.82 as
+//! measured), and a sample costs two or three robots' simulation.
 //!
 //! # Measured
 //!
-//! See the crate's `tests/figure_10.rs` and BENCHMARKS.md.
+//! 2026-12-12, seed 0 (`mobot supermodularity async-online`, 40 samples, TOMMY and LILY in
+//! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**, with 45° reached in 10-30 simulated
+//! seconds in the samples printed while developing.
+//!
+//! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60`, 51/60 =
+//! 0.85 [0.74, 0.92]: TOMMY 20/20, LILY 20/20, **CAMEL 11/20** (several turned the couch the
+//! wrong way). CAMEL has no sonar, which the protocol's search after a missed spin uses, and
+//! push-track, which the protocol is made of, is not ported to its blade. Across all three models
+//! ASYNC-ONLINE's interval overlaps push-track's, so Figure 10's order holds for the ring robots
+//! the report ran it on, not across the TOMMY → CAMEL relocation.
 
 use mobot_circuits::{AsyncOnlineParams, async_online};
 use mobot_core::MotionError;

@@ -22,7 +22,17 @@
 //!
 //! # Measured
 //!
-//! See the crate's `tests/figure_10.rs` and BENCHMARKS.md.
+//! 2026-12-12, seed 0 (`mobot supermodularity push-track`, 100 samples, TOMMY and LILY in
+//! turn): **74/100 = 0.74, 95 % interval [0.65, 0.82]** (TOMMY 39/50, LILY 35/50). Of the 26
+//! failures, 14 turned the box the *wrong* way by 10° or more, 10 of them from the right half of
+//! a long face: there the normal force lies right of the centre of friction and outweighs the
+//! drag, and the face turning under the held heading brings the push inside the friction cone,
+//! so the robot stops sliding (the instability mobot-circuits' ASYNC-ONLINE docs describe, and
+//! the case section 5.2.1's extra sensor is for); 9 ended in an impediment, mostly with a second
+//! robot pushing on another face; 3 turned the box clockwise by less than 5°. "Often
+//! supermodular". With CAMEL too (`--model any --samples 150`): 106/150 = 0.71 [0.63, 0.77];
+//! TOMMY 38/50, LILY 39/50, CAMEL 29/50 (push-track is not ported to the blade: see
+//! mobot-circuits' `tests/portability.rs`).
 
 use mobot_circuits::{PushTrackParams, Rng, push_track};
 use mobot_sim::{Pose, Shape};
