@@ -154,6 +154,9 @@ pub fn supermodularity(args: &SupermodularityArgs) -> Result<(), Failure> {
         println!("{v}");
     } else if results.len() > 1 {
         println!("partial order (non-overlapping 95% intervals; lower < higher):");
+        if pairs.is_empty() {
+            println!("  none: every pair of intervals overlaps (more samples narrow them)");
+        }
         for &(a, b) in &pairs {
             println!("  {} < {}", ms[a].circuit, ms[b].circuit);
         }
