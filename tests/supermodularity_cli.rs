@@ -25,13 +25,25 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn json_reports_the_fraction_its_interval_and_the_split_per_model() {
-    let o = mobot(&["prim-push", "--samples", "4", "--jobs", "2", "--model", "any", "--json"]);
+    let o = mobot(&[
+        "prim-push",
+        "--samples",
+        "4",
+        "--jobs",
+        "2",
+        "--model",
+        "any",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: Value = serde_json::from_str(stdout(&o).trim()).expect("one JSON object");
     assert_eq!(v["circuit"], "prim-push");
     assert_eq!(v["samples"], 4);
     assert_eq!(v["model"], "any");
-    let (k, f) = (v["successes"].as_u64().unwrap(), v["fraction"].as_f64().unwrap());
+    let (k, f) = (
+        v["successes"].as_u64().unwrap(),
+        v["fraction"].as_f64().unwrap(),
+    );
     assert_eq!(f, k as f64 / 4.0);
     let [lo, hi] = [0, 1].map(|i| v["interval"][i].as_f64().unwrap());
     assert!(0.0 <= lo && lo <= f && f <= hi && hi <= 1.0, "{v}");
@@ -58,10 +70,17 @@ fn all_prints_each_circuit_and_draws_the_order() {
     for name in ["prim-push", "push-track", "align", "async-online"] {
         assert!(out.contains(&format!("{name}: ")), "{out}");
     }
-    assert!(out.contains("95% Wilson interval") && out.contains("samples/s"), "{out}");
+    assert!(
+        out.contains("95% Wilson interval") && out.contains("samples/s"),
+        "{out}"
+    );
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert!(picture.starts_with("<svg") && picture.trim_end().ends_with("</svg>"));
-    assert_eq!(picture.matches("<circle").count(), 4, "one estimate per circuit");
+    assert_eq!(
+        picture.matches("<circle").count(),
+        4,
+        "one estimate per circuit"
+    );
 }
 
 #[test]
@@ -76,7 +95,11 @@ fn an_unknown_circuit_exits_2_listing_the_valid_names() {
     // A circuit of the command's list without a space yet says so.
     let o = mobot(&["spin"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("no configuration space for `spin`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no configuration space for `spin`"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

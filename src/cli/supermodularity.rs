@@ -85,7 +85,10 @@ fn to_json(m: &Measurement, wall: f64) -> Value {
     o.insert("space".into(), json!(m.circuit.space()));
     o.insert("spec".into(), json!(m.circuit.spec()));
     o.insert("wall_time_s".into(), json!(wall));
-    o.insert("samples_per_s".into(), json!(m.estimate.trials as f64 / wall));
+    o.insert(
+        "samples_per_s".into(),
+        json!(m.estimate.trials as f64 / wall),
+    );
     v
 }
 
@@ -162,8 +165,9 @@ pub fn supermodularity(args: &SupermodularityArgs) -> Result<(), Failure> {
         }
     }
     if let Some(path) = &args.picture {
-        std::fs::write(path, order::svg(&ms))
-            .map_err(|e| Failure::BadInput(format!("{}: cannot write the picture: {e}", path.display())))?;
+        std::fs::write(path, order::svg(&ms)).map_err(|e| {
+            Failure::BadInput(format!("{}: cannot write the picture: {e}", path.display()))
+        })?;
     }
     Ok(())
 }

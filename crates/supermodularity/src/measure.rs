@@ -125,7 +125,9 @@ pub fn measure(circuit: Circuit, options: &Options) -> Result<Measurement, Measu
 /// The estimates of a set of judged samples.
 pub fn summarise(circuit: Circuit, options: Options, samples: Vec<Sample>) -> Measurement {
     let count = |model: Option<Model>| {
-        let of = samples.iter().filter(|s| model.is_none_or(|m| s.model == m));
+        let of = samples
+            .iter()
+            .filter(|s| model.is_none_or(|m| s.model == m));
         let (n, k) = of.fold((0, 0), |(n, k), s| (n + 1, k + s.trial.success as u64));
         wilson95(k, n)
     };

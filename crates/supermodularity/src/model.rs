@@ -61,7 +61,8 @@ impl Model {
             Chassis::Disc { radius } => ring_align_angle(radius, spec.switches.len(), travel),
             Chassis::Rectangle { .. } => {
                 let ys = spec.switches.iter().map(|s| s.base[1]);
-                let w = ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
+                let w =
+                    ys.clone().fold(f64::NEG_INFINITY, f64::max) - ys.fold(f64::INFINITY, f64::min);
                 (travel / w).atan()
             }
         }
@@ -132,7 +133,12 @@ impl FromStr for Models {
             "camel" => Models::One(Model::Camel),
             "ring" => Models::Ring,
             "any" => Models::Any,
-            _ => return Err(format!("unknown model `{s}`: expected one of {}", Models::NAMES)),
+            _ => {
+                return Err(format!(
+                    "unknown model `{s}`: expected one of {}",
+                    Models::NAMES
+                ));
+            }
         })
     }
 }
@@ -154,6 +160,11 @@ mod tests {
         let got: Vec<Model> = (0..4).map(|i| Models::Any.for_sample(i)).collect();
         assert_eq!(got, [Model::Tommy, Model::Lily, Model::Camel, Model::Tommy]);
         assert_eq!("Ring".parse::<Models>(), Ok(Models::Ring));
-        assert!("puma".parse::<Models>().unwrap_err().contains("tommy, lily, camel"));
+        assert!(
+            "puma"
+                .parse::<Models>()
+                .unwrap_err()
+                .contains("tommy, lily, camel")
+        );
     }
 }

@@ -23,7 +23,9 @@ pub fn covering_pairs(ms: &[Measurement]) -> Vec<(usize, usize)> {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// An SVG picture: one row per circuit, highest fraction at the top, its 95 % interval as a bar
@@ -110,13 +112,22 @@ mod tests {
 
     /// A measurement of `circuit` with `k` of `n` samples succeeding.
     fn measured(circuit: Circuit, k: u64, n: u64) -> Measurement {
-        let options = Options { samples: n, jobs: 1, seed: 0, models: Models::Ring };
+        let options = Options {
+            samples: n,
+            jobs: 1,
+            seed: 0,
+            models: Models::Ring,
+        };
         let samples = (0..n)
             .map(|i| Sample {
                 index: i,
                 seed: i,
                 model: options.models.for_sample(i),
-                trial: Trial { success: i < k, value: 0.0, detail: String::new() },
+                trial: Trial {
+                    success: i < k,
+                    value: 0.0,
+                    detail: String::new(),
+                },
             })
             .collect();
         summarise(circuit, options, samples)

@@ -71,10 +71,26 @@ pub fn faces([w, d]: [f64; 2]) -> [Face; 4] {
     let (a, b) = (w / 2.0, d / 2.0);
     use std::f64::consts::{FRAC_PI_2, PI};
     [
-        Face { middle: [-a, 0.0], outward: PI, half: b },
-        Face { middle: [0.0, -b], outward: -FRAC_PI_2, half: a },
-        Face { middle: [a, 0.0], outward: 0.0, half: b },
-        Face { middle: [0.0, b], outward: FRAC_PI_2, half: a },
+        Face {
+            middle: [-a, 0.0],
+            outward: PI,
+            half: b,
+        },
+        Face {
+            middle: [0.0, -b],
+            outward: -FRAC_PI_2,
+            half: a,
+        },
+        Face {
+            middle: [a, 0.0],
+            outward: 0.0,
+            half: b,
+        },
+        Face {
+            middle: [0.0, b],
+            outward: FRAC_PI_2,
+            half: a,
+        },
     ]
 }
 
@@ -123,7 +139,12 @@ pub fn wrap(a: f64) -> f64 {
 
 /// A seeded runner at the default physics rate and [`CONTROL_HZ`] with one rectangular object of
 /// `shape` at `pose`.
-pub fn world_with_object(seed: u64, shape: Shape, surface: &Surface, pose: Pose) -> (Runner, BodyId) {
+pub fn world_with_object(
+    seed: u64,
+    shape: Shape,
+    surface: &Surface,
+    pose: Pose,
+) -> (Runner, BodyId) {
     let world = World::new(WorldConfig {
         seed,
         ..WorldConfig::default()
@@ -163,7 +184,13 @@ pub struct Contact {
 /// on the perimeter at least a robot's half-width from a corner, each centre at least two robot
 /// diameters from every centre in `taken` and from each other. Gives up on a contact after 100
 /// tries (a crowded face), so fewer may come back.
-pub fn draw_contacts(d: &mut Draw, size: [f64; 2], model: Model, n: usize, taken: &[[f64; 2]]) -> Vec<Contact> {
+pub fn draw_contacts(
+    d: &mut Draw,
+    size: [f64; 2],
+    model: Model,
+    n: usize,
+    taken: &[[f64; 2]],
+) -> Vec<Contact> {
     let fs = faces(size);
     let perimeter: f64 = fs.iter().map(|f| 2.0 * f.half).sum();
     let margin = model.reach_toward(std::f64::consts::FRAC_PI_2);
@@ -223,13 +250,19 @@ where
 pub fn robot_in_object(run: &Runner, robot: RobotId, object: BodyId) -> Pose {
     let w = run.world();
     let body = run.body(robot).expect("the robot exists");
-    to_object(w.pose(object).expect("the object exists"), w.pose(body).expect("the robot's body exists"))
+    to_object(
+        w.pose(object).expect("the object exists"),
+        w.pose(body).expect("the robot's body exists"),
+    )
 }
 
 /// The object's clockwise rotation since it was placed, degrees (world truth; the sense
 /// push-track sliding left and ASYNC-ONLINE impart).
 pub fn clockwise_deg(run: &Runner, object: BodyId) -> f64 {
-    -run.world().turned(object).expect("the object exists").to_degrees()
+    -run.world()
+        .turned(object)
+        .expect("the object exists")
+        .to_degrees()
 }
 
 /// How far `p` (object frame) lies outside a rectangle of `size` centred at the origin, metres
@@ -256,19 +289,37 @@ mod tests {
     fn a_robot_on_face_0_faces_plus_x_with_its_left_at_plus_y() {
         let f = faces([0.6, 1.2]);
         let p = f[0].robot_pose(0.1, 0.2, 0.0);
-        assert!((p.x + 0.5).abs() < 1e-12 && (p.y - 0.1).abs() < 1e-12, "{p:?}");
+        assert!(
+            (p.x + 0.5).abs() < 1e-12 && (p.y - 0.1).abs() < 1e-12,
+            "{p:?}"
+        );
         assert!(wrap(p.theta).abs() < 1e-12);
         // Face 3 (y = +b): facing −y, its left is +x.
         let p = f[3].robot_pose(0.1, 0.2, 0.0);
-        assert!((p.x - 0.1).abs() < 1e-12 && (p.y - 0.8).abs() < 1e-12, "{p:?}");
+        assert!(
+            (p.x - 0.1).abs() < 1e-12 && (p.y - 0.8).abs() < 1e-12,
+            "{p:?}"
+        );
         assert!((wrap(p.theta) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }
 
     #[test]
     fn object_frame_round_trips() {
-        let o = Pose { x: 1.0, y: -2.0, theta: 0.7 };
-        let p = Pose { x: 0.3, y: 0.4, theta: -0.2 };
+        let o = Pose {
+            x: 1.0,
+            y: -2.0,
+            theta: 0.7,
+        };
+        let p = Pose {
+            x: 0.3,
+            y: 0.4,
+            theta: -0.2,
+        };
         let q = to_object(o, to_world(o, p));
-        assert!((q.x - p.x).abs() < 1e-12 && (q.y - p.y).abs() < 1e-12 && (q.theta - p.theta).abs() < 1e-12);
+        assert!(
+            (q.x - p.x).abs() < 1e-12
+                && (q.y - p.y).abs() < 1e-12
+                && (q.theta - p.theta).abs() < 1e-12
+        );
     }
 }

@@ -47,8 +47,16 @@ pub fn wilson(successes: u64, trials: u64, z: f64) -> Option<Estimate> {
     let centre = (p + z2 / (2.0 * n)) / denominator;
     let half = z / denominator * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
     // At 0/n and n/n one bound is exactly 0 or 1 in exact arithmetic; say so exactly.
-    let low = if successes == 0 { 0.0 } else { (centre - half).max(0.0) };
-    let high = if successes == trials { 1.0 } else { (centre + half).min(1.0) };
+    let low = if successes == 0 {
+        0.0
+    } else {
+        (centre - half).max(0.0)
+    };
+    let high = if successes == trials {
+        1.0
+    } else {
+        (centre + half).min(1.0)
+    };
     Some(Estimate {
         successes,
         trials,
@@ -96,7 +104,10 @@ mod tests {
         assert!((e.low - (centre - half)).abs() < 1e-15);
         assert!((e.high - (centre + half)).abs() < 1e-15);
         // The textbook figures, to four places: [0.4902, 0.9433].
-        assert!((e.low - 0.4902).abs() < 5e-5 && (e.high - 0.9433).abs() < 5e-5, "{e:?}");
+        assert!(
+            (e.low - 0.4902).abs() < 5e-5 && (e.high - 0.9433).abs() < 5e-5,
+            "{e:?}"
+        );
     }
 
     #[test]
@@ -108,7 +119,10 @@ mod tests {
             assert!((none.high - z2 / (n as f64 + z2)).abs() < 1e-15, "{none:?}");
             let all = wilson95(n, n).unwrap();
             assert_eq!(all.high, 1.0);
-            assert!((all.low - n as f64 / (n as f64 + z2)).abs() < 1e-15, "{all:?}");
+            assert!(
+                (all.low - n as f64 / (n as f64 + z2)).abs() < 1e-15,
+                "{all:?}"
+            );
         }
     }
 

@@ -25,7 +25,10 @@ fn the_partial_order_of_figure_10() {
     for m in &ms {
         for s in &m.samples {
             if !s.trial.success {
-                println!("{} sample {} ({}) failed: {}", m.circuit, s.index, s.model, s.trial.detail);
+                println!(
+                    "{} sample {} ({}) failed: {}",
+                    m.circuit, s.index, s.model, s.trial.detail
+                );
             }
         }
         let e = &m.estimate;
@@ -45,12 +48,24 @@ fn the_partial_order_of_figure_10() {
         );
     }
     let [prim_push, push_track, align, async_online] = [0, 1, 2, 3].map(|i| &ms[i].estimate);
-    assert!(prim_push.below(push_track), "prim-push {prim_push:?} not below push-track {push_track:?}");
-    assert!(push_track.below(align), "push-track {push_track:?} not below align {align:?}");
+    assert!(
+        prim_push.below(push_track),
+        "prim-push {prim_push:?} not below push-track {push_track:?}"
+    );
+    assert!(
+        push_track.below(align),
+        "push-track {push_track:?} not below align {align:?}"
+    );
     assert!(
         push_track.below(async_online),
         "push-track {push_track:?} not below ASYNC-ONLINE {async_online:?}"
     );
-    assert!(align.fraction >= 0.9, "align is not near complete: {align:?}");
-    assert!(async_online.fraction >= 0.9, "ASYNC-ONLINE is not near complete: {async_online:?}");
+    assert!(
+        align.fraction >= 0.9,
+        "align is not near complete: {align:?}"
+    );
+    assert!(
+        async_online.fraction >= 0.9,
+        "ASYNC-ONLINE is not near complete: {async_online:?}"
+    );
 }

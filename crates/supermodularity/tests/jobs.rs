@@ -25,7 +25,11 @@ fn one_and_two_jobs_give_identical_samples_and_estimates() {
     assert_eq!(one.estimate, two.estimate);
     assert_eq!(one.per_model, two.per_model);
     // Three samples per model, in turn.
-    assert!(one.per_model.iter().all(|(_, e)| e.trials == 3), "{:?}", one.per_model);
+    assert!(
+        one.per_model.iter().all(|(_, e)| e.trials == 3),
+        "{:?}",
+        one.per_model
+    );
 }
 
 #[test]
@@ -37,5 +41,15 @@ fn no_samples_or_no_jobs_is_an_error() {
         models: Models::Ring,
     };
     assert!(measure(Circuit::Align, &o).is_err());
-    assert!(measure(Circuit::Align, &Options { samples: 1, jobs: 0, ..o }).is_err());
+    assert!(
+        measure(
+            Circuit::Align,
+            &Options {
+                samples: 1,
+                jobs: 0,
+                ..o
+            }
+        )
+        .is_err()
+    );
 }

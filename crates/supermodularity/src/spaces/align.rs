@@ -120,7 +120,10 @@ impl Config {
     pub fn run(&self) -> Trial {
         let (mut run, object) = scene::world_with_object(
             self.seed,
-            Shape::Box { width: BOX[0], depth: BOX[1] },
+            Shape::Box {
+                width: BOX[0],
+                depth: BOX[1],
+            },
             &self.surface,
             Pose::default(),
         );
@@ -130,7 +133,11 @@ impl Config {
             align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0xA11E)).await
         });
         if let Some(c) = self.other {
-            let pose = scene::faces(BOX)[c.face].robot_pose(c.along, scene::contact_standoff(self.model), 0.0);
+            let pose = scene::faces(BOX)[c.face].robot_pose(
+                c.along,
+                scene::contact_standoff(self.model),
+                0.0,
+            );
             let other = scene::add_robot(&mut run, "other", self.model, pose);
             scene::spawn_keeping(&mut run, other, move |r| async move {
                 align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0x07E4)).await
@@ -154,7 +161,11 @@ impl Config {
                 self.surface.mass.round(),
                 self.surface.floor_friction,
                 self.surface.surface_friction,
-                if self.other.is_some() { ", with another" } else { "" },
+                if self.other.is_some() {
+                    ", with another"
+                } else {
+                    ""
+                },
                 outcome.get(),
                 off,
                 bound,

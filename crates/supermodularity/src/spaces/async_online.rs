@@ -107,11 +107,15 @@ impl Config {
             y: 0.0,
             theta: self.heading,
         };
-        let (mut run, couch) = scene::world_with_object(self.seed, Shape::Couch, &self.surface, couch_pose);
+        let (mut run, couch) =
+            scene::world_with_object(self.seed, Shape::Couch, &self.surface, couch_pose);
         let faces = scene::faces(COUCH_SIZE);
         for (i, (c, approach)) in self.robots.iter().enumerate() {
             let standoff = self.model.reach_toward(*approach) + 0.002;
-            let pose = scene::to_world(couch_pose, faces[c.face].robot_pose(c.along, standoff, *approach));
+            let pose = scene::to_world(
+                couch_pose,
+                faces[c.face].robot_pose(c.along, standoff, *approach),
+            );
             let id = scene::add_robot(&mut run, &format!("robot{i}"), self.model, pose);
             let params = AsyncOnlineParams {
                 seed: self.seed.wrapping_mul(31).wrapping_add(i as u64),
@@ -142,7 +146,12 @@ impl Config {
                 self.robots.len(),
                 self.robots
                     .iter()
-                    .map(|(c, a)| format!("face {} {:+.2} m {:+.0}°", c.face, c.along, a.to_degrees()))
+                    .map(|(c, a)| format!(
+                        "face {} {:+.2} m {:+.0}°",
+                        c.face,
+                        c.along,
+                        a.to_degrees()
+                    ))
                     .collect::<Vec<_>>()
                     .join(", "),
                 self.heading.to_degrees(),

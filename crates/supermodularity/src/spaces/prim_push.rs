@@ -128,19 +128,29 @@ impl Config {
     pub fn run(&self) -> Trial {
         let (mut run, object) = scene::world_with_object(
             self.seed,
-            Shape::Box { width: BOX[0], depth: BOX[1] },
+            Shape::Box {
+                width: BOX[0],
+                depth: BOX[1],
+            },
             &self.surface,
             Pose::default(),
         );
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
         let travel = (self.gap * 1000.0 + PUSH_MM) as f32;
         let push = move |r: std::rc::Rc<mobot_core::Robot<mobot_sim::SimBus>>| async move {
-            let out = prim_push(&r, &PushParams::default(), |s| (s.distance >= travel).then_some(())).await?;
+            let out = prim_push(&r, &PushParams::default(), |s| {
+                (s.distance >= travel).then_some(())
+            })
+            .await?;
             Ok(matches!(out, Outcome::Until(())))
         };
         let pushed = scene::spawn_keeping(&mut run, robot, push);
         if let Some(c) = self.other {
-            let pose = scene::faces(BOX)[c.face].robot_pose(c.along, scene::contact_standoff(self.model), 0.0);
+            let pose = scene::faces(BOX)[c.face].robot_pose(
+                c.along,
+                scene::contact_standoff(self.model),
+                0.0,
+            );
             let other = scene::add_robot(&mut run, "other", self.model, pose);
             scene::spawn_keeping(&mut run, other, push);
         }
@@ -158,7 +168,11 @@ impl Config {
                 self.surface.mass.round(),
                 self.surface.floor_friction,
                 self.surface.surface_friction,
-                if self.other.is_some() { ", with another" } else { "" },
+                if self.other.is_some() {
+                    ", with another"
+                } else {
+                    ""
+                },
                 match pushed.get() {
                     Some(true) => "pushed",
                     Some(false) => "stalled",

@@ -76,20 +76,37 @@ impl Config {
         let c = &self.0;
         let (mut run, object) = scene::world_with_object(
             c.seed,
-            Shape::Box { width: BOX[0], depth: BOX[1] },
+            Shape::Box {
+                width: BOX[0],
+                depth: BOX[1],
+            },
             &c.surface,
             Pose::default(),
         );
         let robot = scene::add_robot(&mut run, "robot", c.model, c.start());
         let seed = c.seed;
         let end = scene::spawn_keeping(&mut run, robot, move |r| async move {
-            push_track(&r, &PushTrackParams::default(), &mut Rng::new(seed ^ 0x7EAC)).await
+            push_track(
+                &r,
+                &PushTrackParams::default(),
+                &mut Rng::new(seed ^ 0x7EAC),
+            )
+            .await
         });
         if let Some(o) = c.other {
-            let pose = scene::faces(BOX)[o.face].robot_pose(o.along, scene::contact_standoff(c.model), 0.0);
+            let pose = scene::faces(BOX)[o.face].robot_pose(
+                o.along,
+                scene::contact_standoff(c.model),
+                0.0,
+            );
             let other = scene::add_robot(&mut run, "other", c.model, pose);
             scene::spawn_keeping(&mut run, other, move |r| async move {
-                push_track(&r, &PushTrackParams::default(), &mut Rng::new(seed ^ 0x07E4)).await
+                push_track(
+                    &r,
+                    &PushTrackParams::default(),
+                    &mut Rng::new(seed ^ 0x07E4),
+                )
+                .await
             });
         }
         run.run_for(LIMIT).expect("the simulation runs");
@@ -106,7 +123,11 @@ impl Config {
                 c.surface.mass.round(),
                 c.surface.floor_friction,
                 c.surface.surface_friction,
-                if c.other.is_some() { ", with another" } else { "" },
+                if c.other.is_some() {
+                    ", with another"
+                } else {
+                    ""
+                },
                 end.get(),
                 cw,
             ),
