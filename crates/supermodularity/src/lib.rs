@@ -23,7 +23,8 @@
 //!
 //! Figure 10's order comes out with non-overlapping intervals: prim-push < push-track < align,
 //! ASYNC-ONLINE (the last two overlap: the report does not order them either). Each space's
-//! module says what failed and why.
+//! module says what failed and why. Another seed gives the same order (`--seed 1`: 38/100
+//! [0.29, 0.48], 74/100 [0.65, 0.82], 98/100 [0.93, 0.99], 40/40 [0.91, 1.00]).
 //!
 //! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
 //! are 0.40 [0.33, 0.48], 0.71 [0.63, 0.77], 0.93 [0.88, 0.96] and 0.85 [0.74, 0.92]: CAMEL
