@@ -9,6 +9,7 @@ mod replay;
 mod resources;
 mod run;
 mod scenarios;
+mod supermodularity;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -53,6 +54,9 @@ enum Command {
     /// Each circuit's resources, measured: sensors read, bits communicated, retained state,
     /// computation per tick.
     Resources(resources::ResourcesArgs),
+    /// Measure the fraction of a circuit's configuration space in which it functions correctly
+    /// (report section 3, Figure 10), with its 95% Wilson interval.
+    Supermodularity(supermodularity::SupermodularityArgs),
 }
 
 /// How a command failed, and so the exit status.
@@ -77,6 +81,7 @@ pub fn main() -> ExitCode {
         Command::Render { file, output } => render::render(&file, &output),
         Command::Graph(args) => graph::graph(&args),
         Command::Resources(args) => resources::resources(&args),
+        Command::Supermodularity(args) => supermodularity::supermodularity(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
