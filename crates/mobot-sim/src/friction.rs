@@ -329,6 +329,12 @@ struct FastSupport {
     w: Vec<f32>,
     /// The farthest point from the centre of mass, metres.
     reach: f64,
+    /// The centre of friction `c = Σ wᵢ rᵢ`, relative to the centre of mass, metres.
+    cof: [f64; 2],
+    /// `J = Σ wᵢ |rᵢ − c|²`, m².
+    spread: f64,
+    /// `max |rᵢ − c|` over the weighted points, metres.
+    radius: f64,
 }
 
 /// The floor-friction state of one body: its support, coefficient and warm-start impulses.
@@ -415,6 +421,30 @@ impl FloorFriction {
         fast.y.resize(n, 0.0);
         fast.w.resize(n, 0.0);
         fast.reach = self.rel.iter().map(|r| norm(*r)).fold(0.0, f64::max);
+        let weights = &self.support.weights;
+        let total: f64 = weights.iter().sum();
+        let c = self
+            .rel
+            .iter()
+            .zip(weights)
+            .fold([0.0; 2], |c, (r, w)| [c[0] + w * r[0], c[1] + w * r[1]]);
+        let c = [c[0] / total, c[1] / total];
+        let d = |r: &[f64; 2]| norm([r[0] - c[0], r[1] - c[1]]);
+        fast.cof = c;
+        fast.spread = self
+            .rel
+            .iter()
+            .zip(weights)
+            .map(|(r, w)| w * d(r).powi(2))
+            .sum::<f64>()
+            / total;
+        fast.radius = self
+            .rel
+            .iter()
+            .zip(weights)
+            .filter(|(_, w)| **w > 0.0)
+            .map(|(r, _)| d(r))
+            .fold(0.0, f64::max);
     }
 
     /// The support distribution.
@@ -611,9 +641,13 @@ impl FloorFriction {
                 v_star[2] + dt * f[2] / inertia,
             ];
         }
+        let cap_k = self.mu * m * g * dt;
+        if self.try_stick(v_star, cap_k) {
+            self.last_regime = FrictionRegime::Stick;
+            return [0.0; 3];
+        }
         // Slow branch: projected Gauss–Seidel on the per-point impulses, warm-started.
         self.warm_zero = false;
-        let cap_k = self.mu * m * g * dt;
         let mut v = v_star;
         for ((r, w), l) in self
             .rel
@@ -676,6 +710,40 @@ impl FloorFriction {
             self.last_regime = FrictionRegime::SlideImplicit;
             v
         }
+    }
+
+    /// Whether friction can stop the body this step, decided directly instead of by sweeps: the
+    /// impulse that stops it is `P = −m v*` and, about the centre of friction `c`, `L_c`; the
+    /// per-point impulses `λᵢ = wᵢ (P + (L_c/J) perp(rᵢ − c))` add up to exactly that (Σ wᵢ (rᵢ −
+    /// c) = 0), and each is within its disc when `|P| + |L_c| max|rᵢ − c| / J ≤ μ m g dt`. Then
+    /// `v = 0` is the solution (the problem is strictly convex in `v`, so it is the only one):
+    /// the held impulses become that distribution, the warm start of the next step. A load
+    /// beyond this inner bound of the limit surface is left to the sweeps.
+    fn try_stick(&mut self, v_star: [f64; 3], cap_k: f64) -> bool {
+        let fast = &self.fast;
+        if !(fast.spread > 0.0) {
+            return false;
+        }
+        let p = [-self.mass * v_star[0], -self.mass * v_star[1]];
+        let c = fast.cof;
+        let l_c = -self.inertia * v_star[2] - (c[0] * p[1] - c[1] * p[0]);
+        // A hair inside the bound, so rounding never makes a point exceed its disc.
+        if norm(p) + l_c.abs() * fast.radius / fast.spread > cap_k * (1.0 - 1e-9) {
+            return false;
+        }
+        let k = l_c / fast.spread;
+        let total: f64 = self.support.weights.iter().sum();
+        for ((r, w), l) in self
+            .rel
+            .iter()
+            .zip(&self.support.weights)
+            .zip(self.warm.iter_mut())
+        {
+            let (w, d) = (w / total, [r[0] - c[0], r[1] - c[1]]);
+            *l = [w * (p[0] - k * d[1]), w * (p[1] + k * d[0])];
+        }
+        self.warm_zero = false;
+        true
     }
 
     /// Forgets the impulses held from the last step (after a teleport they mean nothing).
