@@ -8,20 +8,21 @@
 //! and two diameters from each other), facing the face within ±5°. Every robot runs the same
 //! `async_online` program with default parameters and its own seed; nothing else.
 //!
-//! Measured (2026-12-12, seeds 0-19, deterministic; about 6 minutes of wall time for the file
-//! on two shared cores):
+//! Measured (2026-12-12, seeds 0-19, deterministic; floor friction with the exact stick; 15
+//! minutes of wall time for the file with `--test-threads 1` on two cores shared with four
+//! other builds, about 6 minutes on a quiet machine):
 //!
-//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 457-890 s (mean
-//!   622 s, 1.74°/s); the largest turn back (counter-clockwise from the furthest point reached)
-//!   in any run was 42°;
-//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.60°/s, 3 robots 1.32°/s
-//!   (−18%), 4 robots 1.24°/s (−23%). More robots are **not** faster here. What was measured:
-//!   more impediments and missed spins per run (impediments 9.0, 10.9, 20.3; missed spins 3.4,
-//!   6.5, 6.5). A likely reason, not measured: one TOMMY (180 N) already moves the couch
+//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-896 s (mean
+//!   645 s, 1.67°/s); the largest turn back (counter-clockwise from the furthest point reached)
+//!   in any run was 56°. Without the protocol's repeated graze, 17/20 (mean 686 s);
+//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.69°/s, 3 robots 1.39°/s
+//!   (−18%), 4 robots 1.32°/s (−22%). More robots are **not** faster here. What was measured:
+//!   more impediments and missed spins per run (impediments 3.9, 8.7, 12.3; missed spins 4.2,
+//!   5.5, 8.2). A likely reason, not measured: one TOMMY (180 N) already moves the couch
 //!   (≤ 147 N of floor friction) at its full pushing speed, so extra pushers add traffic, not
 //!   speed;
-//! - one of two robots halted at 60 s: in 19/20 runs the other turned the couch on by 114-600°
-//!   in the next 300 s (mean 311°, 1.04°/s); in one (seed 15) it did not (−4°).
+//! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
+//!   in the next 300 s (mean 336°, 1.12°/s).
 
 use std::cell::Cell;
 use std::rc::Rc;

@@ -50,6 +50,20 @@
 //! moved while the robot went round) is followed by a sonar search ([`seek`]): stand still until
 //! every unit has pinged, turn to one of the nearest echoes and approach it.
 //!
+//! # When the object comes back
+//!
+//! Two robots on the two short faces, each in the half it entered, push against each other:
+//! their normal forces cancel and the couple their drags make is inside the couch's limit
+//! surface, so it does not move and both push-tracks end in an impediment. Each graze backs off,
+//! and while it turns the other robot's push (no longer opposed) brings the couch back to it, so
+//! the graze "recontacts" where it started, with no longer lever arm, and the two alternate for
+//! good (under floor friction that let a stuck object creep, the couple used to turn the couch
+//! slowly out of it; under an exact stick it does not). So a recontact that took the robot less
+//! than [`regraze_along`](AsyncOnlineParams::regraze_along) along the face (by its odometry) is
+//! not the end of the graze: it grazes again from the new contact, at most
+//! [`regraze`](AsyncOnlineParams::regraze) times. The second graze usually falls while the
+//! other robot grazes too, and takes the robot past the middle of its face.
+//!
 //! # Speeds
 //!
 //! The defaults are quicker than the circuits' own (push 120 mm/s, approach 120 mm/s, turns
@@ -59,11 +73,13 @@
 //! # Measured
 //!
 //! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
-//! contacts, seeds 0-19: two robots turn it 1080° clockwise in 20/20 runs (mean 622 s, at most
-//! 890 s; the largest turn back in any run 42°); with one of the two halted at 60 s the other
-//! turns it on in 19/20. Three and four robots turn it the same way but **not faster**: 1.32 and
-//! 1.24°/s against two robots' 1.60°/s (seeds 0-9, 300 s), with more impediments and missed
-//! spins per run; section 7's "perhaps at a faster rate" is not reproduced.
+//! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
+//! clockwise in 20/20 runs (mean 645 s, at most 896 s; the largest turn back in any run 56°);
+//! without the repeated graze 17/20 (seeds 0 and 4 spent 1200 s in the alternation above, with
+//! 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in 20/20.
+//! Three and four robots turn it the same way but **not faster**: 1.39 and 1.32°/s against two
+//! robots' 1.69°/s (seeds 0-9, 300 s), with more impediments and missed spins per run;
+//! section 7's "perhaps at a faster rate" is not reproduced.
 //!
 //! # Stopping
 //!
@@ -105,6 +121,11 @@ pub struct AsyncOnlineParams {
     pub spin: SpinParams,
     /// The graze after an impediment.
     pub graze: GrazeParams,
+    /// A graze whose recontact took the robot less than this far along the face, mm, is
+    /// repeated: the object came back to the robot (see [`regraze`](AsyncOnlineParams::regraze)).
+    pub regraze_along: f32,
+    /// At most this many repeats of one graze (`0`: the report's single graze).
+    pub regraze: u32,
     /// The largest angle off the old face's normal at which a spin clears the corner, degrees.
     pub clear_angle: f32,
     /// When a spin finds nothing: look for the nearest sonar echo and approach it, at most this
@@ -161,6 +182,9 @@ impl Default for AsyncOnlineParams {
                 rotate_vel: 90.0,
                 ..GrazeParams::default()
             },
+            // Half of the 246 mm one graze moves along a face that stays put.
+            regraze_along: 120.0,
+            regraze: 3,
             clear_angle: 40.0,
             seek: 3,
             seek_wait: 0.6,
@@ -217,14 +241,56 @@ pub async fn async_online_observed<B: Bus>(
             }
             // 3. if impediment then (graze); when it misses the face altogether, (spin)
             _ => {
-                let grazed = graze(r, p.track.slide, pushed.off_normal, &p.graze).await?;
-                on_step(AsyncStep::Grazed(grazed));
+                let grazed = graze_along(r, p, pushed.off_normal, &mut on_step).await?;
                 if grazed == Grazed::PassedEnd {
                     // The graze ends running along the face, converging at its angle.
                     spin_round(r, p, 90.0 - p.graze.angle, &mut rng, &mut on_step).await?;
                 }
             }
         }
+    }
+}
+
+/// `(graze)` from a heading `off_normal` degrees off the face normal, again (at most
+/// [`regraze`](AsyncOnlineParams::regraze) times) while a recontact has not taken the robot
+/// [`regraze_along`](AsyncOnlineParams::regraze_along) along the face: the object came back to
+/// the robot while it backed off and turned (another robot pushed it there), so the contact is
+/// the one the push was impeded at, not one with a longer lever arm (see the module docs).
+async fn graze_along<B: Bus>(
+    r: &Robot<B>,
+    p: &AsyncOnlineParams,
+    off_normal: f32,
+    on_step: &mut impl FnMut(AsyncStep),
+) -> Result<Grazed, MotionError<B::Error>> {
+    let side = match p.track.slide {
+        Slide::Left => 1.0,
+        Slide::Right => -1.0,
+    };
+    let layout = BumperLayout::of_robot(r);
+    let mut from_normal = off_normal;
+    let mut attempt = 0;
+    loop {
+        let start = r.odometry()?;
+        let grazed = graze(r, p.track.slide, from_normal, &p.graze).await?;
+        on_step(AsyncStep::Grazed(grazed));
+        if grazed == Grazed::PassedEnd || attempt >= p.regraze {
+            return Ok(grazed);
+        }
+        // How far the robot went along the face toward the slide side (odometry: the
+        // tangent is the normal turned a right angle toward that side).
+        let end = r.odometry()?;
+        let tangent = (start.heading.0 + side * (90.0 - from_normal)).to_radians();
+        let along = (end.x.0 - start.x.0) * libm::cosf(tangent)
+            + (end.y.0 - start.y.0) * libm::sinf(tangent);
+        if along >= p.regraze_along {
+            return Ok(grazed);
+        }
+        // Graze again from this contact: its bearing is the face normal's.
+        from_normal = layout
+            .contact_bearing(r.read_bumpers()?)
+            .map_or(90.0 - p.graze.angle, |b| -side * b.0)
+            .clamp(0.0, 90.0);
+        attempt += 1;
     }
 }
 
