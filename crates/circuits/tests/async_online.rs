@@ -24,6 +24,8 @@
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
 //!   in the next 300 s (mean 336°, 1.12°/s).
 
+mod common;
+
 use std::cell::Cell;
 use std::rc::Rc;
 
@@ -298,6 +300,17 @@ fn two_robots_turn_the_couch_three_revolutions_one_way() {
         GOAL_DEG / mean(reached.iter().copied()),
         runs.iter().map(|r| r.back).fold(0.0, f64::max),
     );
+    common::experiment(
+        "ASYNC-ONLINE, 2 robots, couch of 20-30 kg, random starting contacts",
+        runs.len(),
+        ok,
+        &format!(
+            "turned ≥ {GOAL_DEG}° clockwise within {LIMIT_2} s; mean {:.0} s; largest turn back {:.0}°",
+            mean(reached.iter().copied()),
+            runs.iter().map(|r| r.back).fold(0.0, f64::max)
+        ),
+        "section 5.2: ASYNC-ONLINE reorients a couch through more than three turns",
+    );
     assert!(
         ok * 100 >= 95 * runs.len(),
         "{ok}/{} reached the goal",
@@ -355,6 +368,13 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             assert!(r.turned > 0.0, "{robots} robots, seed {}: {:?}", r.seed, r);
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
+        common::experiment(
+            &format!("ASYNC-ONLINE, {robots} robots, {RATE_WINDOW} s"),
+            runs.len(),
+            far,
+            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s"),
+            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\" (not faster here)",
+        );
         println!(
             "ASYNC-ONLINE, {robots} robots: {far}/{} runs turned ≥ {SAME_WAY_DEG}° clockwise",
             runs.len()
@@ -409,6 +429,16 @@ fn when_one_robot_stops_the_other_carries_on_turning() {
         HALT_LIMIT - AFTER,
         mean(runs.iter().map(after)),
         mean(runs.iter().map(after)) / (HALT_LIMIT - AFTER),
+    );
+    common::experiment(
+        "ASYNC-ONLINE, one of 2 robots halted at 60 s",
+        runs.len(),
+        ok,
+        &format!(
+            "the other turned the couch ≥ {CARRIES_ON_DEG}° further in {} s",
+            HALT_LIMIT - AFTER
+        ),
+        "section 5.2: asynchronous, no robot depends on another",
     );
     assert!(ok * 100 >= 95 * runs.len(), "{ok}/{}", runs.len());
 }

@@ -18,6 +18,8 @@
 //! runs and sends bits in every run, and 2Mθ sends none (it has no link). Both rates and the
 //! bits are printed.
 
+mod common;
+
 use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::rc::Rc;
@@ -281,6 +283,14 @@ fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
     let a = summarise("2Mθ", &silent);
     let b = summarise("2M-communicating", &talking);
     let n = talking.len();
+    let bits: u64 = talking.iter().map(|r| r.bits).sum();
+    common::experiment(
+        "2M communicating (footnote 2) on 2Mθ's scenes",
+        n,
+        b,
+        &format!("2Mθ's bounds; {} bits a run on average (2Mθ on the same seeds: {a}/{n}, 0 bits)", bits / n as u64),
+        "footnote 2: the robots could exchange sensed torques instead of using task dynamics",
+    );
     assert!(
         b * 10 >= 7 * n,
         "communicating: {b}/{n} succeeded (2Mθ: {a}/{n})"

@@ -22,6 +22,8 @@
 //! just past the 5° bound (the ~3° resolution plus the turn while the robots react), and one run
 //! (|cof| = 46 mm) ends at 10.5° after 6 shifts.
 
+mod common;
+
 use std::cell::Cell;
 use std::rc::Rc;
 use std::sync::Mutex;
@@ -278,6 +280,24 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
             outside.len()
         );
     }
+    let claim = "section 5.1, Figure 2: two robots push a box straight without communicating";
+    common::experiment(
+        "2Mθ, 3 m push, centre of friction up to ±20 % of the face off",
+        n,
+        a.ok,
+        &format!(
+            "|heading change| ≤ 5° and |drift| ≤ 150 mm; mean |drift| {:.0} mm, max |heading| {:.1}°",
+            a.mean_drift, a.max_heading
+        ),
+        claim,
+    );
+    common::experiment(
+        "SPR (align ∥ prim-push) on the same scenes",
+        n,
+        b.ok,
+        &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
+        "section 5.1: the protocol, not the push, keeps the box straight",
+    );
     // Measured (see the module docs): 2Mθ 32/40, SPR 24/40; mean |drift| 49 mm vs 245 mm. The
     // report's target is not met in every run, and 2Mθ's mean |heading change| is *worse* than
     // SPR's (its failures turn the box away, 60°); these bounds hold what was measured, with a
