@@ -7,7 +7,7 @@
 //! sends nothing.
 //!
 //! Measured (2026-12-12, seeds 0-19, deterministic): 2Mθ 17/20 succeed, the communicating pair
-//! 19/20. The pair's steps always come two by two (one robot decides, the other follows the
+//! 19/20 (on main with the exact floor stick, 14:10 UTC: 2Mθ 18/20, the pair 19/20). The pair's steps always come two by two (one robot decides, the other follows the
 //! step it hears of), 2 or 4 per run beyond the pair's window; its one failure ends square
 //! within 5.6° of the 5° bound (seed 13). 2Mθ's failures: one run turns away (60°, |cof| =
 //! 227 mm, where the communicating pair steps twice and succeeds), one ends at 6.3°, one stalls
@@ -20,27 +20,20 @@
 
 mod common;
 
+mod two_m_scene;
+
 use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::rc::Rc;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use mobot_circuits::{
-    Link, MESSAGE_BITS, Message, PushParams, Rng, Shift, TwoMCommunicatingParams, TwoMThetaParams,
-    two_m_communicating, two_m_theta,
+    Link, MESSAGE_BITS, Message, TwoMCommunicatingParams, TwoMThetaParams, two_m_communicating,
+    two_m_theta,
 };
-use mobot_sim::runner::Runner;
-use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
 
-const R: f64 = ROBOT_DIAMETER / 2.0;
+use two_m_scene::{Run, all_runs, print_runs, push_params, push_straight, scene};
+
 const SEEDS: u64 = 20;
-const FACE: f64 = 1.2;
-const DEPTH: f64 = 0.6;
-const TRAVEL: f64 = 3.0;
-const MAX_HEADING_DEG: f64 = 5.0;
-const MAX_DRIFT_MM: f64 = 150.0;
-const TIME_LIMIT: f64 = 110.0;
 
 /// Messages on their way one way.
 type Queue = Rc<RefCell<VecDeque<Message>>>;
@@ -92,180 +85,49 @@ enum Policy {
     Communicating,
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Run {
-    seed: u64,
-    cof: f64,
-    heading: f64,
-    drift: f64,
-    travel: f64,
-    time: f64,
-    shifts: u32,
-    bits: u64,
-}
-
-impl Run {
-    fn ok(&self) -> bool {
-        self.travel >= TRAVEL
-            && self.heading.abs() <= MAX_HEADING_DEG
-            && self.drift.abs() <= MAX_DRIFT_MM
-    }
-}
-
-fn push_params() -> PushParams {
-    PushParams {
-        vel: 80.0,
-        accel: 100.0,
-        torque: 70.0,
-    }
-}
-
-/// tests/two_m_theta.rs's `run`, with the communicating policy added.
+/// Seed `seed`'s 2Mθ scene with both robots running `policy`; the communicating pair talks over
+/// an in-memory link.
 fn run(seed: u64, policy: Policy) -> Run {
-    let mut pick = Rng::new(seed ^ 0x2_3E7A);
-    let cof = pick.uniform(-0.2, 0.2) as f64 * FACE;
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let mut spec = ObjectSpec::new(
-        Shape::Box {
-            width: DEPTH,
-            depth: FACE,
-        },
-        20.0,
-    );
-    spec.floor_friction = 0.5;
-    spec.cof_offset = [0.0, cof];
-    let start = Pose {
-        x: DEPTH / 2.0,
-        y: 0.0,
-        theta: 0.0,
-    };
-    let boxed = run.world_mut().add_object("box", &spec, start).unwrap();
+    let mut s = scene(seed);
     let shifts = Rc::new(Cell::new(0u32));
     let bits = Rc::new(Cell::new(0u64));
     let (a, b) = link_pair(&bits);
     let mut ends = [Some(a), Some(b)];
-    for (k, (name, y, place)) in [("left", 0.3, Shift::Left), ("right", -0.3, Shift::Right)]
-        .into_iter()
-        .enumerate()
-    {
-        let dy = pick.uniform(-0.02, 0.02) as f64;
-        let dth = pick.uniform(-1.0, 1.0) as f64;
-        let id = run
-            .add_robot(
-                name,
-                &RobotSpec::tommy(),
-                Pose {
-                    x: -R - 0.0005,
-                    y: y + dy,
-                    theta: dth.to_radians(),
-                },
-            )
-            .unwrap();
+    for (k, (id, place)) in s.robots.into_iter().enumerate() {
         let count = shifts.clone();
         let base = TwoMThetaParams {
             push: push_params(),
             ..TwoMThetaParams::default()
         };
         match policy {
-            Policy::TwoMTheta => run
+            Policy::TwoMTheta => s
+                .run
                 .spawn(id, move |r| async move {
                     two_m_theta(&r, &base, |_| count.set(count.get() + 1)).await
                 })
                 .unwrap(),
             Policy::Communicating => {
                 let mut link = ends[k].take().unwrap();
-                run.spawn(id, move |r| async move {
-                    let p = TwoMCommunicatingParams {
-                        base,
-                        ..TwoMCommunicatingParams::default()
-                    };
-                    two_m_communicating(&r, &mut link, place, &p, |_| count.set(count.get() + 1))
+                s.run
+                    .spawn(id, move |r| async move {
+                        let p = TwoMCommunicatingParams {
+                            base,
+                            ..TwoMCommunicatingParams::default()
+                        };
+                        two_m_communicating(&r, &mut link, place, &p, |_| {
+                            count.set(count.get() + 1)
+                        })
                         .await
-                })
-                .unwrap()
+                    })
+                    .unwrap()
             }
         }
     }
-    let (mut heading, mut drift, mut travel) = (0.0, 0.0, 0.0);
-    while run.world().time() < TIME_LIMIT {
-        run.run_for(0.25).unwrap();
-        let pose = run.world().pose(boxed).unwrap();
-        heading = run.world().turned(boxed).unwrap().to_degrees();
-        drift = (pose.y - start.y) * 1000.0;
-        travel = pose.x - start.x;
-        if travel >= TRAVEL || heading.abs() > 60.0 {
-            break;
-        }
-    }
-    Run {
-        seed,
-        cof: cof * 1000.0,
-        heading,
-        drift,
-        travel,
-        time: run.world().time(),
-        shifts: shifts.get(),
-        bits: bits.get(),
-    }
-}
-
-/// Every seed under both policies on two workers, each run on a thread of its own (as
-/// tests/two_m_theta.rs does, so a run depends only on its seed and policy).
-fn all_runs() -> (Vec<Run>, Vec<Run>) {
-    let jobs: Vec<(u64, Policy)> = [Policy::TwoMTheta, Policy::Communicating]
-        .into_iter()
-        .flat_map(|p| (0..SEEDS).map(move |k| (k, p)))
-        .collect();
-    let next = AtomicUsize::new(0);
-    let done = Mutex::new(Vec::new());
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&(seed, policy)) = jobs.get(i) else {
-                        break;
-                    };
-                    let r = std::thread::spawn(move || run(seed, policy))
-                        .join()
-                        .unwrap();
-                    done.lock().unwrap().push((policy, r));
-                }
-            });
-        }
-    });
-    let mut done = done.into_inner().unwrap();
-    done.sort_by_key(|(_, r)| r.seed);
-    let pick = |p: Policy| {
-        done.iter()
-            .filter(|(q, _)| *q == p)
-            .map(|(_, r)| *r)
-            .collect()
-    };
-    (pick(Policy::TwoMTheta), pick(Policy::Communicating))
+    push_straight(seed, s, &shifts, &bits)
 }
 
 fn summarise(name: &str, runs: &[Run]) -> usize {
-    for r in runs {
-        println!(
-            "{name} seed {:2}: cof {:+6.0} mm -> heading {:+7.2}°, drift {:+7.1} mm, travel {:.2} m \
-             in {:5.1} s, {} shifts, {} bits{}",
-            r.seed,
-            r.cof,
-            r.heading,
-            r.drift,
-            r.travel,
-            r.time,
-            r.shifts,
-            r.bits,
-            if r.ok() { "" } else { "  FAIL" }
-        );
-    }
+    print_runs(name, runs);
     let ok = runs.iter().filter(|r| r.ok()).count();
     let bits: u64 = runs.iter().map(|r| r.bits).sum();
     let secs: f64 = runs.iter().map(|r| r.time).sum();
@@ -279,7 +141,10 @@ fn summarise(name: &str, runs: &[Run]) -> usize {
 
 #[test]
 fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
-    let (silent, talking) = all_runs();
+    let [silent, talking]: [Vec<Run>; 2] =
+        all_runs(&[Policy::TwoMTheta, Policy::Communicating], SEEDS, run)
+            .try_into()
+            .unwrap();
     let a = summarise("2Mθ", &silent);
     let b = summarise("2M-communicating", &talking);
     let n = talking.len();

@@ -13,37 +13,30 @@
 //! sideways by at most 150 mm. The same seeds are run with two plain SPR robots (align ∥
 //! prim-push), which have no way to move along the face.
 //!
-//! Measured (40 seeds, deterministic): 2Mθ 32/40 succeed, SPR 24/40. Within the window
-//! (|cof| ≤ 128 mm) both succeed in 23/26 runs (their failures sit at its edge, |cof| ≈ 123 mm);
-//! beyond it 2Mθ succeeds in 9/14 and SPR in 1/14. Mean |drift| 49 mm (2Mθ) vs 245 mm (SPR).
-//! 2Mθ does **not** reach the target everywhere: in 4 runs (|cof| ≥ 164 mm) one step along the
-//! face does not stop the turn and the box turns away (60°), which makes 2Mθ's *mean* |heading
-//! change| (8.2°) worse than SPR's (6.0°); in 3 runs the box is held straight but at 5.1–6.3°,
-//! just past the 5° bound (the ~3° resolution plus the turn while the robots react), and one run
-//! (|cof| = 46 mm) ends at 10.5° after 6 shifts.
+//! Measured (40 seeds, deterministic; main of 2026-12-12 14:10 UTC, exact floor stick): 2Mθ
+//! 34/40 succeed, SPR 24/40. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 24/26 runs and
+//! SPR in 23/26 (their failures sit at its edge, |cof| ≈ 123 mm); beyond it 2Mθ succeeds in
+//! 10/14 and SPR in 1/14. Mean |drift| 49 mm (2Mθ) vs 254 mm (SPR). 2Mθ does **not** reach the
+//! target everywhere: in 4 runs (|cof| ≥ 164 mm) one step along the face does not stop the turn
+//! and the box turns away (60°), which makes 2Mθ's *mean* |heading change| (7.9°) worse than
+//! SPR's (6.2°); in 2 runs the box is held straight but at 5.2-6.3°, just past the 5° bound (the
+//! ~3° resolution plus the turn while the robots react). Tried and left out: counting a carried
+//! departure that grows by another `approx=?` as fresh (a second step when one was not enough):
+//! 33/40, mean |heading change| 4.9°, but two runs hunted to the time limit.
 
 mod common;
 
+mod two_m_scene;
+
 use std::cell::Cell;
 use std::rc::Rc;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-use mobot_circuits::{AlignParams, PushParams, Rng, TwoMThetaParams, spr, two_m_theta};
+use mobot_circuits::{AlignParams, TwoMThetaParams, spr, two_m_theta};
 use mobot_core::MotionStatus;
-use mobot_sim::runner::Runner;
-use mobot_sim::{ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig};
 
-const R: f64 = ROBOT_DIAMETER / 2.0;
+use two_m_scene::{Run, all_runs, print_runs, push_params, push_straight, scene};
+
 const SEEDS: u64 = 40;
-/// Face width (along y) and depth (along x), metres.
-const FACE: f64 = 1.2;
-const DEPTH: f64 = 0.6;
-const TRAVEL: f64 = 3.0;
-const MAX_HEADING_DEG: f64 = 5.0;
-const MAX_DRIFT_MM: f64 = 150.0;
-/// Simulated time allowed for the 3 m, seconds.
-const TIME_LIMIT: f64 = 110.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Policy {
@@ -51,83 +44,15 @@ enum Policy {
     Spr,
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Run {
-    seed: u64,
-    /// Centre-of-friction offset, mm (+ is the robots' left).
-    cof: f64,
-    /// Box heading change, degrees.
-    heading: f64,
-    /// Lateral drift of the box centre, mm.
-    drift: f64,
-    /// Travel along +x, m.
-    travel: f64,
-    /// Simulated seconds taken.
-    time: f64,
-    /// translate-left/right steps of both robots (2Mθ).
-    shifts: u32,
-}
-
-impl Run {
-    fn ok(&self) -> bool {
-        self.travel >= TRAVEL
-            && self.heading.abs() <= MAX_HEADING_DEG
-            && self.drift.abs() <= MAX_DRIFT_MM
-    }
-}
-
-fn push_params() -> PushParams {
-    PushParams {
-        vel: 80.0,
-        accel: 100.0,
-        torque: 70.0,
-    }
-}
-
+/// Seed `seed`'s scene with both robots running `policy`.
 fn run(seed: u64, policy: Policy) -> Run {
-    let mut pick = Rng::new(seed ^ 0x2_3E7A);
-    let cof = pick.uniform(-0.2, 0.2) as f64 * FACE;
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let mut spec = ObjectSpec::new(
-        Shape::Box {
-            width: DEPTH,
-            depth: FACE,
-        },
-        20.0,
-    );
-    spec.floor_friction = 0.5;
-    spec.cof_offset = [0.0, cof];
-    // The rear face at x = 0.
-    let start = Pose {
-        x: DEPTH / 2.0,
-        y: 0.0,
-        theta: 0.0,
-    };
-    let boxed = run.world_mut().add_object("box", &spec, start).unwrap();
+    let mut s = scene(seed);
     let shifts = Rc::new(Cell::new(0u32));
-    for (name, y) in [("left", 0.3), ("right", -0.3)] {
-        let dy = pick.uniform(-0.02, 0.02) as f64;
-        let dth = pick.uniform(-1.0, 1.0) as f64;
-        let id = run
-            .add_robot(
-                name,
-                &RobotSpec::tommy(),
-                Pose {
-                    // Rim 0.5 mm from the face: both front switches closed.
-                    x: -R - 0.0005,
-                    y: y + dy,
-                    theta: dth.to_radians(),
-                },
-            )
-            .unwrap();
+    for (id, _) in s.robots {
         let count = shifts.clone();
         match policy {
-            Policy::TwoMTheta => run
+            Policy::TwoMTheta => s
+                .run
                 .spawn(id, move |r| async move {
                     let p = TwoMThetaParams {
                         push: push_params(),
@@ -136,7 +61,8 @@ fn run(seed: u64, policy: Policy) -> Run {
                     two_m_theta(&r, &p, |_| count.set(count.get() + 1)).await
                 })
                 .unwrap(),
-            Policy::Spr => run
+            Policy::Spr => s
+                .run
                 .spawn(id, move |r| async move {
                     spr(
                         &r,
@@ -149,65 +75,7 @@ fn run(seed: u64, policy: Policy) -> Run {
                 .unwrap(),
         }
     }
-    let (mut heading, mut drift, mut travel) = (0.0, 0.0, 0.0);
-    while run.world().time() < TIME_LIMIT {
-        run.run_for(0.25).unwrap();
-        let pose = run.world().pose(boxed).unwrap();
-        heading = run.world().turned(boxed).unwrap().to_degrees();
-        drift = (pose.y - start.y) * 1000.0;
-        travel = pose.x - start.x;
-        // Done, or turned so far that the pushers have lost the face.
-        if travel >= TRAVEL || heading.abs() > 60.0 {
-            break;
-        }
-    }
-    Run {
-        seed,
-        cof: cof * 1000.0,
-        heading,
-        drift,
-        travel,
-        time: run.world().time(),
-        shifts: shifts.get(),
-    }
-}
-
-/// Every seed under both policies, on two workers (the machine has two cores). Each run gets a
-/// thread of its own: the world is built inside it, and nothing a previous run left in a
-/// thread (e.g. `std`'s per-thread hash seeds) can reach it, so a run's figures depend only on its
-/// seed and policy, not on which runs went before it.
-fn all_runs() -> (Vec<Run>, Vec<Run>) {
-    let jobs: Vec<(u64, Policy)> = [Policy::TwoMTheta, Policy::Spr]
-        .into_iter()
-        .flat_map(|p| (0..SEEDS).map(move |k| (k, p)))
-        .collect();
-    let next = AtomicUsize::new(0);
-    let done = Mutex::new(Vec::new());
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&(seed, policy)) = jobs.get(i) else {
-                        break;
-                    };
-                    let r = std::thread::spawn(move || run(seed, policy))
-                        .join()
-                        .unwrap();
-                    done.lock().unwrap().push((policy, r));
-                }
-            });
-        }
-    });
-    let mut done = done.into_inner().unwrap();
-    done.sort_by_key(|(_, r)| r.seed);
-    let pick = |p: Policy| {
-        done.iter()
-            .filter(|(q, _)| *q == p)
-            .map(|(_, r)| *r)
-            .collect()
-    };
-    (pick(Policy::TwoMTheta), pick(Policy::Spr))
+    push_straight(seed, s, &shifts, &Rc::new(Cell::new(0)))
 }
 
 struct Summary {
@@ -220,20 +88,7 @@ struct Summary {
 }
 
 fn summarise(name: &str, runs: &[Run]) -> Summary {
-    for r in runs {
-        println!(
-            "{name} seed {:2}: cof {:+6.0} mm -> heading {:+7.2}°, drift {:+7.1} mm, travel {:.2} m \
-             in {:5.1} s, {} shifts{}",
-            r.seed,
-            r.cof,
-            r.heading,
-            r.drift,
-            r.travel,
-            r.time,
-            r.shifts,
-            if r.ok() { "" } else { "  FAIL" }
-        );
-    }
+    print_runs(name, runs);
     let n = runs.len() as f64;
     let mut headings: Vec<f64> = runs.iter().map(|r| r.heading.abs()).collect();
     headings.sort_by(f64::total_cmp);
@@ -262,7 +117,9 @@ fn summarise(name: &str, runs: &[Run]) -> Summary {
 
 #[test]
 fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
-    let (two, single) = all_runs();
+    let [two, single]: [Vec<Run>; 2] = all_runs(&[Policy::TwoMTheta, Policy::Spr], SEEDS, run)
+        .try_into()
+        .unwrap();
     let a = summarise("2Mθ", &two);
     let b = summarise("SPR", &single);
     let n = two.len();
@@ -298,7 +155,7 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
         "section 5.1: the protocol, not the push, keeps the box straight",
     );
-    // Measured (see the module docs): 2Mθ 32/40, SPR 24/40; mean |drift| 49 mm vs 245 mm. The
+    // Measured (see the module docs): 2Mθ 34/40, SPR 24/40; mean |drift| 49 mm vs 254 mm. The
     // report's target is not met in every run, and 2Mθ's mean |heading change| is *worse* than
     // SPR's (its failures turn the box away, 60°); these bounds hold what was measured, with a
     // margin of two runs and of 40 % on the drift ratio.
