@@ -49,6 +49,7 @@
 //! every tenth tick gives about 35 kB/s), and recording adds about 3 % to the wall time of the
 //! built-in `push-straight` (tests/record_cost.rs; 4-7 % on a lighter world).
 
+mod json;
 mod reader;
 mod render;
 pub mod schema;

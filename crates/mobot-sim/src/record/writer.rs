@@ -12,6 +12,7 @@ use mobot_core::units::SonarId;
 use serde::Serialize;
 use serde_json::{Value, json};
 
+use super::json::{Out, SceneText, WriteJson, scene_json};
 use super::{LIBRARY, METADATA_NAME, PROFILE, RecordError, RecordingMeta, io_error, schema};
 use crate::error::SimError;
 use crate::robot::{Chassis, SimBus};
@@ -63,6 +64,8 @@ struct RobotChannels {
     sensors: u16,
     motion: u16,
     stats: u16,
+    /// The sonar ranges of the sample being written (kept to spare an allocation a tick).
+    sonar: Vec<Option<f32>>,
 }
 
 struct ObjectChannel {
@@ -86,6 +89,8 @@ pub struct Recorder<W: Write + Seek> {
     objects: Vec<ObjectChannel>,
     /// The static part of the scene (walls, floor, outlines), built once.
     scene_entities: Vec<Value>,
+    /// The scene's text, made once (`None`: it is serialised afresh every time).
+    scene_text: Option<SceneText>,
     log_cursor: usize,
     ticks: u64,
     next_sample_ns: u64,
@@ -135,10 +140,6 @@ fn stamp(t_ns: u64) -> Time {
         sec: t_ns / 1_000_000_000,
         nsec: t_ns % 1_000_000_000,
     }
-}
-
-fn stamp_value(t_ns: u64) -> Value {
-    json!({"sec": t_ns / 1_000_000_000, "nsec": t_ns % 1_000_000_000})
 }
 
 #[derive(Serialize)]
@@ -229,7 +230,7 @@ struct Sensors<'a> {
     timestamp: Time,
     robot: &'a str,
     bumpers: u32,
-    sonar_mm: Vec<Option<f32>>,
+    sonar_mm: &'a [Option<f32>],
     odometry: OdometryMsg,
     translation: Motor,
     rotation: Motor,
@@ -266,6 +267,159 @@ struct ObjectPoseMsg<'a> {
     vx_mm_s: f64,
     vy_mm_s: f64,
     omega_deg_s: f64,
+}
+
+// The messages written every tick or at the scene rate write their own JSON (the same text
+// serde_json writes: the unit tests compare them).
+
+impl WriteJson for Time {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"sec\":");
+        o.u64(self.sec);
+        o.raw(",\"nsec\":");
+        o.u64(self.nsec);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for Motor {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"effort\":");
+        o.f32(self.effort);
+        o.raw(",\"effort_units\":");
+        o.f32(self.effort_units);
+        o.raw(",\"saturated\":");
+        o.bool(self.saturated);
+        o.raw(",\"saturated_for_s\":");
+        o.f32(self.saturated_for_s);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for Sensors<'_> {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"timestamp\":");
+        self.timestamp.write_json(o);
+        o.raw(",\"robot\":");
+        o.str(self.robot);
+        o.raw(",\"bumpers\":");
+        o.u64(u64::from(self.bumpers));
+        o.raw(",\"sonar_mm\":[");
+        for (i, r) in self.sonar_mm.iter().enumerate() {
+            if i > 0 {
+                o.raw(",");
+            }
+            o.opt_f32(*r);
+        }
+        o.raw("],\"odometry\":{\"x_mm\":");
+        o.f32(self.odometry.x_mm);
+        o.raw(",\"y_mm\":");
+        o.f32(self.odometry.y_mm);
+        o.raw(",\"heading_deg\":");
+        o.f32(self.odometry.heading_deg);
+        o.raw("},\"translation\":");
+        self.translation.write_json(o);
+        o.raw(",\"rotation\":");
+        self.rotation.write_json(o);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for Vec3 {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"x\":");
+        o.f64(self.x);
+        o.raw(",\"y\":");
+        o.f64(self.y);
+        o.raw(",\"z\":");
+        o.f64(self.z);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for Quat {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"x\":");
+        o.f64(self.x);
+        o.raw(",\"y\":");
+        o.f64(self.y);
+        o.raw(",\"z\":");
+        o.f64(self.z);
+        o.raw(",\"w\":");
+        o.f64(self.w);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for Transforms<'_> {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"transforms\":[");
+        for (i, t) in self.transforms.iter().enumerate() {
+            if i > 0 {
+                o.raw(",");
+            }
+            o.raw("{\"timestamp\":");
+            t.timestamp.write_json(o);
+            o.raw(",\"parent_frame_id\":");
+            o.str(t.parent_frame_id);
+            o.raw(",\"child_frame_id\":");
+            o.str(t.child_frame_id);
+            o.raw(",\"translation\":");
+            t.translation.write_json(o);
+            o.raw(",\"rotation\":");
+            t.rotation.write_json(o);
+            o.raw("}");
+        }
+        o.raw("]}");
+    }
+}
+
+impl WriteJson for BusStatsMsg<'_> {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"timestamp\":");
+        self.timestamp.write_json(o);
+        o.raw(",\"robot\":");
+        o.str(self.robot);
+        o.raw(",\"writes_sent\":");
+        o.u64(self.writes_sent);
+        o.raw(",\"writes_skipped\":");
+        o.u64(self.writes_skipped);
+        o.raw(",\"reads\":");
+        o.u64(self.reads);
+        o.raw(",\"events_dropped\":");
+        o.u64(u64::from(self.events_dropped));
+        o.raw(",\"cache_enabled\":");
+        o.bool(self.cache_enabled);
+        o.raw("}");
+    }
+}
+
+impl WriteJson for ObjectPoseMsg<'_> {
+    fn write_json(&self, o: &mut Out<'_>) {
+        o.raw("{\"timestamp\":");
+        self.timestamp.write_json(o);
+        o.raw(",\"object\":");
+        o.str(self.object);
+        for (key, v) in [
+            (",\"x_mm\":", self.x_mm),
+            (",\"y_mm\":", self.y_mm),
+            (",\"heading_deg\":", self.heading_deg),
+            (",\"turned_deg\":", self.turned_deg),
+            (",\"vx_mm_s\":", self.vx_mm_s),
+            (",\"vy_mm_s\":", self.vy_mm_s),
+            (",\"omega_deg_s\":", self.omega_deg_s),
+        ] {
+            o.raw(key);
+            o.f64(v);
+        }
+        o.raw("}");
+    }
+}
+
+/// Puts `msg`'s JSON in `buf` (replacing what was there).
+fn encode(buf: &mut Vec<u8>, msg: &impl WriteJson) {
+    buf.clear();
+    msg.write_json(&mut Out(buf));
 }
 
 fn end_name(end: EndKind) -> &'static str {
@@ -532,6 +686,7 @@ impl<W: Write + Seek> Recorder<W> {
                 sensors: channel(&format!("/robot/{name}/sensors"), schema::SENSORS)?,
                 motion: channel(&format!("/robot/{name}/motion"), schema::MOTION)?,
                 stats: channel(&format!("/robot/{name}/bus"), schema::BUS_STATS)?,
+                sonar: Vec::new(),
                 name,
             });
         }
@@ -547,6 +702,7 @@ impl<W: Write + Seek> Recorder<W> {
             }
         }
         let scene_entities = static_scene(world)?;
+        let scene_text = SceneText::new(&scene_entities);
         let mut r = Recorder {
             writer: Some(writer),
             file,
@@ -558,6 +714,7 @@ impl<W: Write + Seek> Recorder<W> {
             robots,
             objects,
             scene_entities,
+            scene_text,
             log_cursor: 0,
             ticks: 0,
             next_sample_ns: 0,
@@ -595,6 +752,11 @@ impl<W: Write + Seek> Recorder<W> {
             file: self.file.clone(),
             reason: format!("cannot encode a message: {e}"),
         })?;
+        self.write_buf(channel, t_ns)
+    }
+
+    /// Writes the message in `self.buf` on `channel` at `t_ns`.
+    fn write_buf(&mut self, channel: u16, t_ns: u64) -> Result<(), RecordError> {
         let header = mcap::records::MessageHeader {
             channel_id: channel,
             sequence: self.sequence,
@@ -827,12 +989,11 @@ impl<W: Write + Seek> Recorder<W> {
             let r = &mut self.robots[k];
             let bus = &mut r.bus;
             let Ok(bumpers) = bus.read_bumpers();
-            let sonar: Vec<Option<f32>> = (0..bus.sonar_count())
-                .map(|i| {
-                    let Ok(range) = bus.read_sonar(SonarId(i));
-                    range.map(|m| m.0).filter(|m| m.is_finite())
-                })
-                .collect();
+            r.sonar.clear();
+            for i in 0..bus.sonar_count() {
+                let Ok(range) = bus.read_sonar(SonarId(i));
+                r.sonar.push(range.map(|m| m.0).filter(|m| m.is_finite()));
+            }
             let Ok(odo) = bus.odometry();
             let motor = |axis| {
                 let m = bus.motor(axis);
@@ -857,25 +1018,22 @@ impl<W: Write + Seek> Recorder<W> {
             if !all_finite(&numbers) {
                 continue;
             }
-            let ch = r.sensors;
-            let name = r.name.clone();
-            self.put(
-                ch,
-                t,
-                &Sensors {
-                    timestamp: stamp(t),
-                    robot: &name,
-                    bumpers: bumpers.0,
-                    sonar_mm: sonar,
-                    odometry: OdometryMsg {
-                        x_mm: odo.x.0,
-                        y_mm: odo.y.0,
-                        heading_deg: odo.heading.0,
-                    },
-                    translation: tr,
-                    rotation: rot,
+            let msg = Sensors {
+                timestamp: stamp(t),
+                robot: &r.name,
+                bumpers: bumpers.0,
+                sonar_mm: &r.sonar,
+                odometry: OdometryMsg {
+                    x_mm: odo.x.0,
+                    y_mm: odo.y.0,
+                    heading_deg: odo.heading.0,
                 },
-            )?;
+                translation: tr,
+                rotation: rot,
+            };
+            encode(&mut self.buf, &msg);
+            let ch = r.sensors;
+            self.write_buf(ch, t)?;
         }
         Ok(())
     }
@@ -884,20 +1042,14 @@ impl<W: Write + Seek> Recorder<W> {
     fn sample(&mut self, runner: &Runner, force: bool) -> Result<(), RecordError> {
         let t = self.now_ns;
         if force || t >= self.next_refresh_ns {
-            let entities: Vec<Value> = self
-                .scene_entities
-                .iter()
-                .map(|e| {
-                    let mut e = e.clone();
-                    e["timestamp"] = stamp_value(t);
-                    e
-                })
-                .collect();
-            self.put(
-                self.scene,
-                t,
-                &json!({"deletions": [], "entities": entities}),
-            )?;
+            match &self.scene_text {
+                Some(text) => {
+                    self.buf.clear();
+                    text.write(&mut self.buf, t);
+                }
+                None => self.buf = scene_json(&self.scene_entities, t),
+            }
+            self.write_buf(self.scene, t)?;
             let period = ns(self.options.scene_refresh_s).max(1);
             while self.next_refresh_ns <= t {
                 self.next_refresh_ns += period;
@@ -911,12 +1063,11 @@ impl<W: Write + Seek> Recorder<W> {
             self.next_sample_ns += period;
         }
         let world = runner.world();
-        let mut names: Vec<(BodyId, String)> = Vec::new();
-        names.extend(self.objects.iter().map(|o| (o.body, o.name.clone())));
-        names.extend(self.robots.iter().map(|r| (r.body, r.name.clone())));
+        let frames = (self.objects.iter().map(|o| (o.body, &o.name)))
+            .chain(self.robots.iter().map(|r| (r.body, &r.name)));
         let mut transforms = Vec::new();
-        for (body, name) in &names {
-            let p = world.pose(*body)?;
+        for (body, name) in frames {
+            let p = world.pose(body)?;
             if !all_finite(&[p.x, p.y, p.theta]) {
                 continue;
             }
@@ -932,7 +1083,8 @@ impl<W: Write + Seek> Recorder<W> {
                 rotation: yaw(p.theta),
             });
         }
-        self.put(self.tf, t, &Transforms { transforms })?;
+        encode(&mut self.buf, &Transforms { transforms });
+        self.write_buf(self.tf, t)?;
         for k in 0..self.objects.len() {
             let (body, ch) = (self.objects[k].body, self.objects[k].pose);
             let p = world.pose(body)?;
@@ -942,41 +1094,35 @@ impl<W: Write + Seek> Recorder<W> {
             if !all_finite(&numbers) {
                 continue;
             }
-            let name = self.objects[k].name.clone();
-            self.put(
-                ch,
-                t,
-                &ObjectPoseMsg {
-                    timestamp: stamp(t),
-                    object: &name,
-                    x_mm: p.x * 1e3,
-                    y_mm: p.y * 1e3,
-                    heading_deg: p.theta.to_degrees(),
-                    turned_deg: turned.to_degrees(),
-                    vx_mm_s: v.vx * 1e3,
-                    vy_mm_s: v.vy * 1e3,
-                    omega_deg_s: v.omega.to_degrees(),
-                },
-            )?;
+            let msg = ObjectPoseMsg {
+                timestamp: stamp(t),
+                object: &self.objects[k].name,
+                x_mm: p.x * 1e3,
+                y_mm: p.y * 1e3,
+                heading_deg: p.theta.to_degrees(),
+                turned_deg: turned.to_degrees(),
+                vx_mm_s: v.vx * 1e3,
+                vy_mm_s: v.vy * 1e3,
+                omega_deg_s: v.omega.to_degrees(),
+            };
+            encode(&mut self.buf, &msg);
+            self.write_buf(ch, t)?;
         }
         for k in 0..self.robots.len() {
             let (id, ch) = (self.robots[k].id, self.robots[k].stats);
             let core = runner.core(id)?;
             let s = core.bus_stats();
-            let name = self.robots[k].name.clone();
-            self.put(
-                ch,
-                t,
-                &BusStatsMsg {
-                    timestamp: stamp(t),
-                    robot: &name,
-                    writes_sent: s.writes_sent,
-                    writes_skipped: s.writes_skipped,
-                    reads: s.reads,
-                    events_dropped: core.events_dropped(),
-                    cache_enabled: core.cache_enabled(),
-                },
-            )?;
+            let msg = BusStatsMsg {
+                timestamp: stamp(t),
+                robot: &self.robots[k].name,
+                writes_sent: s.writes_sent,
+                writes_skipped: s.writes_skipped,
+                reads: s.reads,
+                events_dropped: core.events_dropped(),
+                cache_enabled: core.cache_enabled(),
+            };
+            encode(&mut self.buf, &msg);
+            self.write_buf(ch, t)?;
         }
         Ok(())
     }
@@ -1039,5 +1185,130 @@ impl<W: Write + Seek> Drop for Recorder<W> {
             |_| {},
         );
         let _ = self.finish_inner();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The hand-written JSON is serde_json's text, byte for byte, for ordinary values and the
+    //! awkward ones (non-finite, tiny and huge numbers, names that need escaping).
+
+    use super::*;
+
+    fn same<T: Serialize + WriteJson>(msg: &T) {
+        let mut ours = Vec::new();
+        encode(&mut ours, msg);
+        let theirs = serde_json::to_vec(msg).unwrap();
+        assert_eq!(
+            String::from_utf8_lossy(&ours),
+            String::from_utf8_lossy(&theirs)
+        );
+    }
+
+    const NAMES: [&str; 4] = ["lily", "", "a \"quoted\" \\ name", "tab\there\u{1}é"];
+    const F32S: [f32; 8] = [
+        0.0,
+        -0.0,
+        1.4454446e-8,
+        3.7151206,
+        -123456.79,
+        f32::MAX,
+        f32::NAN,
+        f32::NEG_INFINITY,
+    ];
+    const F64S: [f64; 8] = [
+        0.0,
+        -0.0,
+        1e-300,
+        0.4000000059604645,
+        -533.48708152771,
+        1e21,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+
+    #[test]
+    fn sensors_are_written_as_serde_json_writes_them() {
+        for (i, name) in NAMES.iter().enumerate() {
+            for (j, &x) in F32S.iter().enumerate() {
+                let sonar: Vec<Option<f32>> = (0..i + j).map(|k| (k % 2 == 0).then_some(x)).collect();
+                let motor = |s| Motor {
+                    effort: x,
+                    effort_units: -x,
+                    saturated: s,
+                    saturated_for_s: x * 0.5,
+                };
+                same(&Sensors {
+                    timestamp: stamp(1_000_000_000 * i as u64 + j as u64),
+                    robot: name,
+                    bumpers: u32::MAX >> j,
+                    sonar_mm: &sonar,
+                    odometry: OdometryMsg {
+                        x_mm: x,
+                        y_mm: F32S[(j + 1) % F32S.len()],
+                        heading_deg: F32S[(j + 3) % F32S.len()],
+                    },
+                    translation: motor(true),
+                    rotation: motor(false),
+                });
+            }
+        }
+    }
+
+    #[test]
+    fn transforms_poses_and_bus_statistics_are_written_as_serde_json_writes_them() {
+        for (i, name) in NAMES.iter().enumerate() {
+            for (j, &x) in F64S.iter().enumerate() {
+                let y = F64S[(j + 1) % F64S.len()];
+                let t = stamp(u64::MAX / (1 + j as u64));
+                let transform = |child| Transform {
+                    timestamp: stamp(u64::MAX / (1 + j as u64)),
+                    parent_frame_id: "world",
+                    child_frame_id: child,
+                    translation: Vec3 { x, y, z: 0.0 },
+                    rotation: yaw(x),
+                };
+                same(&Transforms {
+                    transforms: (0..i).map(|_| transform(name)).collect(),
+                });
+                same(&ObjectPoseMsg {
+                    timestamp: t,
+                    object: name,
+                    x_mm: x,
+                    y_mm: y,
+                    heading_deg: -x,
+                    turned_deg: x * 3.0,
+                    vx_mm_s: y * 1e3,
+                    vy_mm_s: x / 7.0,
+                    omega_deg_s: y,
+                });
+                same(&BusStatsMsg {
+                    timestamp: stamp(j as u64),
+                    robot: name,
+                    writes_sent: u64::MAX >> j,
+                    writes_skipped: j as u64,
+                    reads: 0,
+                    events_dropped: u32::MAX,
+                    cache_enabled: j % 2 == 0,
+                });
+            }
+        }
+    }
+
+    #[test]
+    fn the_scene_made_once_is_the_scene_serialised_afresh() {
+        let toml = crate::builtin::builtin("couch-reorient").unwrap().toml;
+        let session = crate::session::Session::from_text("couch.toml", toml, Some(0)).unwrap();
+        let entities = static_scene(session.runner().world()).unwrap();
+        assert!(entities.len() >= 3, "floor, couch and two robots");
+        let text = SceneText::new(&entities).expect("the scene's text cuts cleanly");
+        for t in [0, 1, 999_999_999, 1_000_000_000, 493_120_000_000, u64::MAX] {
+            let mut ours = Vec::new();
+            text.write(&mut ours, t);
+            assert_eq!(
+                String::from_utf8_lossy(&ours),
+                String::from_utf8_lossy(&scene_json(&entities, t))
+            );
+        }
     }
 }
