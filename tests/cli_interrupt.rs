@@ -72,7 +72,10 @@ fn ctrl_c_stops_the_run_with_130_and_leaves_a_finished_recording_that_verifies()
     // Finished: it ends with the footer's magic (not a file cut off mid-chunk).
     let bytes = std::fs::read(&file).unwrap();
     assert!(bytes.starts_with(MCAP_MAGIC));
-    assert!(bytes.ends_with(MCAP_MAGIC), "the file ends without the MCAP footer");
+    assert!(
+        bytes.ends_with(MCAP_MAGIC),
+        "the file ends without the MCAP footer"
+    );
     let rec = mobot_sim::record::read_bytes(&bytes).expect("the recording reads back");
     assert!(rec.truncated.is_none(), "{:?}", rec.truncated);
     let end = rec.end_time_s();

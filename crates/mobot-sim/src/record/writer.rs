@@ -1231,7 +1231,8 @@ mod tests {
     fn sensors_are_written_as_serde_json_writes_them() {
         for (i, name) in NAMES.iter().enumerate() {
             for (j, &x) in F32S.iter().enumerate() {
-                let sonar: Vec<Option<f32>> = (0..i + j).map(|k| (k % 2 == 0).then_some(x)).collect();
+                let sonar: Vec<Option<f32>> =
+                    (0..i + j).map(|k| (k % 2 == 0).then_some(x)).collect();
                 let motor = |s| Motor {
                     effort: x,
                     effort_units: -x,
