@@ -5,7 +5,7 @@ import re
 import sys
 
 # The issue's order: circuits first, then the protocols, then portability and embedding.
-GROUPS = ["align", "push-track", "graze", "2Mθ", "SPR", "ASYNC-ONLINE", "Pusher/Steerer",
+GROUPS = ["align", "push-track", "graze", "2Mθ", "SPR", "2M ", "ASYNC-ONLINE", "Pusher/Steerer",
           "portability", "embedding"]
 
 
@@ -14,6 +14,11 @@ def group(name):
         if name.startswith(g):
             return i
     return len(GROUPS)
+
+
+def cell(text):
+    """A table cell: a | inside it (as in |θ|) would end the cell."""
+    return text.replace("|", "\\|")
 
 
 def main(log_path, commit):
@@ -42,7 +47,7 @@ def main(log_path, commit):
     ]
     for name, trials, ok, figure, claim in rows:
         rate = f"{100 * ok / trials:.0f} %" if trials else "–"
-        out.append(f"| {name} | {trials} | {ok} | {rate} | {figure} | {claim} |")
+        out.append(f"| {cell(name)} | {trials} | {ok} | {rate} | {cell(figure)} | {cell(claim)} |")
     out.append("")
     if failed:
         out.append("Tests that failed in this run: " + ", ".join(f"`{t}`" for t in failed) + ".")

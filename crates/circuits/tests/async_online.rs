@@ -369,7 +369,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
         common::experiment(
-            &format!("ASYNC-ONLINE, {robots} robots, {RATE_WINDOW} s"),
+            &format!("ASYNC-ONLINE with {robots} robots, {RATE_WINDOW} s"),
             runs.len(),
             far,
             &format!("turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s"),

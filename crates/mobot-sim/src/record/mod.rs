@@ -47,7 +47,7 @@
 //! With the default [`RecordOptions`] (sensors every control tick, scene at 10 Hz) two robots
 //! and a box record at about 118 kB per simulated second (sensors are 70 % of it; sampling them
 //! every tenth tick gives about 35 kB/s), and recording adds about 3 % to the wall time of the
-//! built-in `push-straight` (tests/record_cost.rs; 4-7 % on a lighter world) and about 6 % to
+//! built-in `push-straight` (examples/record_cost.rs; 4-7 % on a lighter world) and about 6 % to
 //! the instructions of `couch-reorient` (BENCHMARKS.md). The messages written every tick or at
 //! the scene rate write their JSON by hand (the very text serde_json writes for them), and the
 //! scene's text is made once: through serde's generic path recording cost six times as much.

@@ -1,6 +1,11 @@
 //! What recording costs: the time spent in the recorder against the time spent ticking a
-//! built-in scenario, and the bytes per simulated second. Its own test binary, so no other test
-//! runs beside it while it times.
+//! built-in scenario, and the bytes per simulated second. A figure for BENCHMARKS.md, not a
+//! test (wall time on a shared machine is no pass/fail criterion; the instruction counts there
+//! are the repeatable figure). Run it alone:
+//!
+//! ```text
+//! cargo run -p mobot-sim --example record_cost
+//! ```
 
 use std::io::Cursor;
 use std::time::Instant;
@@ -40,8 +45,7 @@ fn once(options: RecordOptions) -> (f64, f64, u64, u64) {
     (recording / ticking, ticking, stats.bytes, stats.messages)
 }
 
-#[test]
-fn recording_costs_under_a_tenth_of_the_runs_time() {
+fn main() {
     // Best of five: a busy machine slows a run, never speeds it.
     let runs: Vec<_> = (0..5).map(|_| once(RecordOptions::default())).collect();
     let (share, ticking, bytes, messages) =
@@ -52,9 +56,5 @@ fn recording_costs_under_a_tenth_of_the_runs_time() {
         share * 100.0,
         bytes as f64 / RUN_S / 1e3
     );
-    assert!(
-        share < 0.10,
-        "recording cost {:.1} % of the run",
-        share * 100.0
-    );
+    println!("goal: at most 10 %");
 }
