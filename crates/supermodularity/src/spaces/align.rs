@@ -36,9 +36,10 @@ use mobot_circuits::{AlignParams, Aligned, Rng, align};
 use mobot_sim::{Pose, Shape};
 
 use crate::model::Model;
-use crate::scene::{self, Contact, Surface};
+use crate::scene::{self, Surface};
 use crate::seed::Draw;
 use crate::spaces::Trial;
+use crate::spaces::placement::Placement;
 
 /// The box: 600 mm along x, 1200 mm along y.
 pub const BOX: [f64; 2] = [0.6, 1.2];
@@ -67,16 +68,8 @@ pub struct Config {
     pub model: Model,
     /// The box's mass and friction.
     pub surface: Surface,
-    /// Which face (see [`scene`]).
-    pub face: usize,
-    /// Where the heading meets the face, metres along it to the robot's left of its middle.
-    pub aim: f64,
-    /// Heading off the face's inward normal, radians.
-    pub approach: f64,
-    /// Clearance between the robot's outline and the face, metres.
-    pub gap: f64,
-    /// A second robot, in contact square to another face, also running align.
-    pub other: Option<Contact>,
+    /// Where the robot (and a second one, if any) starts.
+    pub place: Placement,
 }
 
 impl Config {
@@ -84,36 +77,18 @@ impl Config {
     pub fn draw(seed: u64, model: Model) -> Self {
         let mut d = Draw::new(seed);
         let surface = Surface::draw(&mut d, BOX);
-        let face = d.below(4) as usize;
-        let half = scene::faces(BOX)[face].half;
-        let margin = model.reach_toward(std::f64::consts::FRAC_PI_2);
-        let aim = d.uniform(-(half - margin), half - margin);
-        let approach = d.uniform(-60.0, 60.0).to_radians();
-        let gap = d.uniform(0.02, 0.40);
-        let mut config = Config {
+        let place = Placement::draw(&mut d, BOX, model, 60.0, (0.02, 0.40));
+        Config {
             seed,
             model,
             surface,
-            face,
-            aim,
-            approach,
-            gap,
-            other: None,
-        };
-        if d.chance(0.5) {
-            let p = config.start();
-            config.other = scene::draw_contacts(&mut d, BOX, model, 1, &[[p.x, p.y]])
-                .into_iter()
-                .next();
+            place,
         }
-        config
     }
 
     /// The robot's starting pose (object frame = world frame: the box starts at the origin).
     pub fn start(&self) -> Pose {
-        let standoff = self.model.reach_toward(self.approach) + self.gap;
-        let along = self.aim - standoff * self.approach.tan();
-        scene::faces(BOX)[self.face].robot_pose(along, standoff, self.approach)
+        self.place.start(BOX, self.model)
     }
 
     /// Runs the sample and judges it.
@@ -132,13 +107,7 @@ impl Config {
         let outcome = scene::spawn_keeping(&mut run, robot, move |r| async move {
             align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0xA11E)).await
         });
-        if let Some(c) = self.other {
-            let pose = scene::faces(BOX)[c.face].robot_pose(
-                c.along,
-                scene::contact_standoff(self.model),
-                0.0,
-            );
-            let other = scene::add_robot(&mut run, "other", self.model, pose);
+        if let Some(other) = self.place.add_other(&mut run, BOX, self.model) {
             scene::spawn_keeping(&mut run, other, move |r| async move {
                 align(&r, &AlignParams::default(), &mut Rng::new(seed ^ 0x07E4)).await
             });
@@ -153,19 +122,12 @@ impl Config {
             success: square && touching && off.abs() <= bound,
             value: off.abs(),
             detail: format!(
-                "face {} aim {:+.3} m from {:+.1}° gap {:.3} m, {} kg μs {:.2} μc {:.2}{}: {:?}, final {:+.2}° (bound {:.2}°){}",
-                self.face,
-                self.aim,
-                self.approach.to_degrees(),
-                self.gap,
+                "{}, {} kg μs {:.2} μc {:.2}{}: {:?}, final {:+.2}° (bound {:.2}°){}",
+                self.place.describe(),
                 self.surface.mass.round(),
                 self.surface.floor_friction,
                 self.surface.surface_friction,
-                if self.other.is_some() {
-                    ", with another"
-                } else {
-                    ""
-                },
+                self.place.with_other(),
                 outcome.get(),
                 off,
                 bound,

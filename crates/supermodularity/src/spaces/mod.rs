@@ -16,6 +16,7 @@
 
 pub mod align;
 pub mod async_online;
+pub mod placement;
 pub mod prim_push;
 pub mod push_track;
 

@@ -39,9 +39,10 @@ use mobot_core::Outcome;
 use mobot_sim::{Pose, Shape};
 
 use crate::model::Model;
-use crate::scene::{self, Contact, Surface};
+use crate::scene::{self, Surface};
 use crate::seed::Draw;
 use crate::spaces::Trial;
+use crate::spaces::placement::Placement;
 
 /// The box: 600 mm along x, 1200 mm along y (as align's).
 pub const BOX: [f64; 2] = [0.6, 1.2];
@@ -75,16 +76,9 @@ pub struct Config {
     pub model: Model,
     /// The box's mass and friction.
     pub surface: Surface,
-    /// Which face.
-    pub face: usize,
-    /// Where the robot's centre line meets the face, metres to its left of the face's middle.
-    pub along: f64,
-    /// Heading off the face's inward normal, radians.
-    pub approach: f64,
-    /// Clearance between the robot's outline and the face, metres.
-    pub gap: f64,
-    /// A second robot, in contact square to another face, also pushing.
-    pub other: Option<Contact>,
+    /// Where the robot (and a second one, if any) starts: its heading aimed at the point of
+    /// contact.
+    pub place: Placement,
 }
 
 impl Config {
@@ -92,36 +86,18 @@ impl Config {
     pub fn draw(seed: u64, model: Model) -> Self {
         let mut d = Draw::new(seed);
         let surface = Surface::draw(&mut d, BOX);
-        let face = d.below(4) as usize;
-        let half = scene::faces(BOX)[face].half;
-        let margin = model.reach_toward(std::f64::consts::FRAC_PI_2);
-        let along = d.uniform(-(half - margin), half - margin);
-        let approach = d.uniform(-20.0, 20.0).to_radians();
-        let gap = d.uniform(0.002, 0.15);
-        let mut config = Config {
+        let place = Placement::draw(&mut d, BOX, model, 20.0, (0.002, 0.15));
+        Config {
             seed,
             model,
             surface,
-            face,
-            along,
-            approach,
-            gap,
-            other: None,
-        };
-        if d.chance(0.5) {
-            let p = config.start();
-            config.other = scene::draw_contacts(&mut d, BOX, model, 1, &[[p.x, p.y]])
-                .into_iter()
-                .next();
+            place,
         }
-        config
     }
 
     /// The robot's starting pose (object frame = world frame).
     pub fn start(&self) -> Pose {
-        let standoff = self.model.reach_toward(self.approach) + self.gap;
-        let along = self.along - standoff * self.approach.tan();
-        scene::faces(BOX)[self.face].robot_pose(along, standoff, self.approach)
+        self.place.start(BOX, self.model)
     }
 
     /// Runs the sample and judges it.
@@ -136,7 +112,7 @@ impl Config {
             Pose::default(),
         );
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
-        let travel = (self.gap * 1000.0 + PUSH_MM) as f32;
+        let travel = (self.place.gap * 1000.0 + PUSH_MM) as f32;
         let push = move |r: std::rc::Rc<mobot_core::Robot<mobot_sim::SimBus>>| async move {
             let out = prim_push(&r, &PushParams::default(), |s| {
                 (s.distance >= travel).then_some(())
@@ -145,13 +121,7 @@ impl Config {
             Ok(matches!(out, Outcome::Until(())))
         };
         let pushed = scene::spawn_keeping(&mut run, robot, push);
-        if let Some(c) = self.other {
-            let pose = scene::faces(BOX)[c.face].robot_pose(
-                c.along,
-                scene::contact_standoff(self.model),
-                0.0,
-            );
-            let other = scene::add_robot(&mut run, "other", self.model, pose);
+        if let Some(other) = self.place.add_other(&mut run, BOX, self.model) {
             scene::spawn_keeping(&mut run, other, push);
         }
         run.run_for(LIMIT).expect("the simulation runs");
@@ -160,19 +130,12 @@ impl Config {
             success: cw >= TURN_DEG,
             value: cw,
             detail: format!(
-                "face {} at {:+.3} m from {:+.1}° gap {:.3} m, {} kg μs {:.2} μc {:.2}{}: {}, box turned {:+.1}° clockwise",
-                self.face,
-                self.along,
-                self.approach.to_degrees(),
-                self.gap,
+                "{}, {} kg μs {:.2} μc {:.2}{}: {}, box turned {:+.1}° clockwise",
+                self.place.describe(),
                 self.surface.mass.round(),
                 self.surface.floor_friction,
                 self.surface.surface_friction,
-                if self.other.is_some() {
-                    ", with another"
-                } else {
-                    ""
-                },
+                self.place.with_other(),
                 match pushed.get() {
                     Some(true) => "pushed",
                     Some(false) => "stalled",

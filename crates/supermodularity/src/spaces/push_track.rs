@@ -93,13 +93,7 @@ impl Config {
             )
             .await
         });
-        if let Some(o) = c.other {
-            let pose = scene::faces(BOX)[o.face].robot_pose(
-                o.along,
-                scene::contact_standoff(c.model),
-                0.0,
-            );
-            let other = scene::add_robot(&mut run, "other", c.model, pose);
+        if let Some(other) = c.place.add_other(&mut run, BOX, c.model) {
             scene::spawn_keeping(&mut run, other, move |r| async move {
                 push_track(
                     &r,
@@ -115,19 +109,12 @@ impl Config {
             success: cw >= TURN_DEG,
             value: cw,
             detail: format!(
-                "face {} aim {:+.3} m from {:+.1}° gap {:.3} m, {} kg μs {:.2} μc {:.2}{}: {:?}, box turned {:+.1}° clockwise",
-                c.face,
-                c.aim,
-                c.approach.to_degrees(),
-                c.gap,
+                "{}, {} kg μs {:.2} μc {:.2}{}: {:?}, box turned {:+.1}° clockwise",
+                c.place.describe(),
                 c.surface.mass.round(),
                 c.surface.floor_friction,
                 c.surface.surface_friction,
-                if c.other.is_some() {
-                    ", with another"
-                } else {
-                    ""
-                },
+                c.place.with_other(),
                 end.get(),
                 cw,
             ),
