@@ -67,7 +67,19 @@ fn all_prints_each_circuit_and_draws_the_order() {
     let o = mobot(&["all", "--samples", "1", "--picture", svg.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let out = stdout(&o);
-    for name in ["prim-push", "push-track", "align", "async-online"] {
+    for name in [
+        "prim-push",
+        "push-track",
+        "align",
+        "async-online",
+        "spr",
+        "graze",
+        "spin",
+        "steer",
+        "two-m-theta",
+        "two-m-communicating",
+        "pusher-steerer",
+    ] {
         assert!(out.contains(&format!("{name}: ")), "{out}");
     }
     assert!(
@@ -78,7 +90,7 @@ fn all_prints_each_circuit_and_draws_the_order() {
     assert!(picture.starts_with("<svg") && picture.trim_end().ends_with("</svg>"));
     assert_eq!(
         picture.matches("<circle").count(),
-        4,
+        11,
         "one estimate per circuit"
     );
 }
@@ -92,14 +104,10 @@ fn an_unknown_circuit_exits_2_listing_the_valid_names() {
     for name in ["prim-push", "push-track", "align", "async-online", "all"] {
         assert!(err.contains(name), "{err}");
     }
-    // A circuit of the command's list without a space yet says so.
-    let o = mobot(&["spin"]);
+    // Half of a protocol says where its space is.
+    let o = mobot(&["steerer"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("no configuration space for `spin`"),
-        "{}",
-        stderr(&o)
-    );
+    assert!(stderr(&o).contains("pusher-steerer"), "{}", stderr(&o));
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! `mobot supermodularity CIRCUIT|all`: the fraction of a circuit's configuration space in which
 //! it functions correctly (report section 3), with its 95 % Wilson interval and the split per
-//! robot model; `all` measures Figure 10's circuits and can draw their partial order.
+//! robot model; `all` measures every circuit and protocol with a space (Figure 10's four first)
+//! and can draw their partial order.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -19,7 +20,8 @@ use super::Failure;
 /// The arguments of `mobot supermodularity`.
 #[derive(Args, Debug)]
 pub struct SupermodularityArgs {
-    /// The circuit: prim-push, push-track, align, async-online, or all (Figure 10's four).
+    /// The circuit: prim-push, push-track, align, async-online, spr, graze, spin, steer,
+    /// two-m-theta, two-m-communicating, pusher-steerer, or all (every one, Figure 10's first).
     pub circuit: String,
     /// Samples per circuit (default: each circuit's own, enough to separate Figure 10).
     #[arg(long, value_name = "N", value_parser = at_least_one)]
@@ -119,7 +121,7 @@ fn print_text(m: &Measurement, wall: f64) {
 /// Runs the command.
 pub fn supermodularity(args: &SupermodularityArgs) -> Result<(), Failure> {
     let circuits: Vec<Circuit> = if args.circuit == "all" {
-        Circuit::FIGURE_10.to_vec()
+        Circuit::ALL.to_vec()
     } else {
         vec![args.circuit.parse().map_err(Failure::BadInput)?]
     };

@@ -109,6 +109,42 @@ impl Face {
     }
 }
 
+impl Face {
+    /// Where an object-frame point `p` lies as a robot at this face sees it: its offset along
+    /// the face to the left of the middle, and its distance out from the face (negative inside),
+    /// metres: the inverse of [`Face::robot_pose`]'s position.
+    pub fn locate(&self, p: Pose) -> (f64, f64) {
+        let (so, co) = self.outward.sin_cos();
+        let (dx, dy) = (p.x - self.middle[0], p.y - self.middle[1]);
+        (so * dx - co * dy, co * dx + so * dy)
+    }
+}
+
+/// The face of a rectangle of `size` nearest to the object-frame point `p` (distance to each
+/// face as a segment), numbered as in the module docs.
+pub fn nearest_face(size: [f64; 2], p: Pose) -> usize {
+    let distance = |f: &Face| {
+        let (along, out) = f.locate(p);
+        (along.abs() - f.half).max(0.0).hypot(out)
+    };
+    let fs = faces(size);
+    (0..4)
+        .min_by(|&a, &b| distance(&fs[a]).total_cmp(&distance(&fs[b])))
+        .expect("four faces")
+}
+
+/// Ticks `run` until `done` says so or `limit` simulated seconds have passed; returns whether
+/// `done` said so.
+pub fn run_until(run: &mut Runner, limit: f64, mut done: impl FnMut(&Runner) -> bool) -> bool {
+    while run.world().time() < limit {
+        run.tick().expect("the simulation runs");
+        if done(run) {
+            return true;
+        }
+    }
+    false
+}
+
 /// A pose in the object's frame carried to the world by the object's pose.
 pub fn to_world(object: Pose, p: Pose) -> Pose {
     let (s, c) = object.theta.sin_cos();
@@ -223,6 +259,19 @@ pub fn draw_contacts(
     out
 }
 
+/// Adds a robot of `model` named `name` standing at contact `c` of a rectangle of `size` at the
+/// origin, square to its face.
+pub fn add_at_contact(
+    run: &mut Runner,
+    name: &str,
+    size: [f64; 2],
+    model: Model,
+    c: Contact,
+) -> RobotId {
+    let pose = faces(size)[c.face].robot_pose(c.along, contact_standoff(model), 0.0);
+    add_robot(run, name, model, pose)
+}
+
 /// The standoff of a robot of `model` square to a face and 2 mm off it.
 pub fn contact_standoff(model: Model) -> f64 {
     model.reach_toward(0.0) + 0.002
@@ -244,6 +293,14 @@ where
     })
     .expect("the robot exists");
     kept
+}
+
+/// A program that never ends by itself (a protocol run for ever, stopped by the run), as one
+/// the runner can spawn: its only value is an error.
+pub async fn for_ever<E>(
+    program: impl Future<Output = Result<core::convert::Infallible, E>>,
+) -> Result<(), E> {
+    program.await.map(|never| match never {})
 }
 
 /// The robot's pose in the object's frame now (world truth).
@@ -301,6 +358,17 @@ mod tests {
             "{p:?}"
         );
         assert!((wrap(p.theta) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn locate_inverts_robot_pose_and_finds_the_nearest_face() {
+        let size = [0.6, 1.2];
+        for (i, f) in faces(size).iter().enumerate() {
+            let p = f.robot_pose(0.2, 0.3, 0.4);
+            let (along, out) = f.locate(p);
+            assert!((along - 0.2).abs() < 1e-12 && (out - 0.3).abs() < 1e-12, "face {i}");
+            assert_eq!(nearest_face(size, p), i);
+        }
     }
 
     #[test]

@@ -16,9 +16,16 @@
 
 pub mod align;
 pub mod async_online;
+pub mod graze;
 pub mod placement;
 pub mod prim_push;
 pub mod push_track;
+pub mod pusher_steerer;
+pub mod spin;
+pub mod spr;
+pub mod steer;
+pub mod two_m_communicating;
+pub mod two_m_theta;
 
 use std::fmt;
 use std::str::FromStr;
@@ -36,9 +43,24 @@ pub enum Circuit {
     Align,
     /// Protocol ASYNC-ONLINE, section 5.2.
     AsyncOnline,
+    /// `(SPR)` = `(align)` ∥ `(prim-push)`, section 5.1.
+    Spr,
+    /// `(graze)`, section 5.2.
+    Graze,
+    /// `(spin)`, section 5.2, Figure 6b.
+    Spin,
+    /// `(steer)`, the Steerer's circuit, section 5.3.
+    Steer,
+    /// Protocol 2Mθ, section 5.1, Figure 12.
+    TwoMTheta,
+    /// The communicating 2M of footnote 2.
+    TwoMCommunicating,
+    /// Protocol Pusher/Steerer, section 5.3, Figure 11.
+    PusherSteerer,
 }
 
-/// The circuit names of the `mobot` command, including those without a space yet.
+/// The circuit names of the `mobot` command (its `graph` and `resources`), including the two
+/// halves of Pusher/Steerer, which are measured together as `pusher-steerer`.
 pub const ALL_NAMES: [&str; 13] = [
     "align",
     "prim-push",
@@ -64,6 +86,21 @@ impl Circuit {
         Circuit::AsyncOnline,
     ];
 
+    /// Every measured circuit: Figure 10's, then the other circuits and protocols.
+    pub const ALL: [Circuit; 11] = [
+        Circuit::PrimPush,
+        Circuit::PushTrack,
+        Circuit::Align,
+        Circuit::AsyncOnline,
+        Circuit::Spr,
+        Circuit::Graze,
+        Circuit::Spin,
+        Circuit::Steer,
+        Circuit::TwoMTheta,
+        Circuit::TwoMCommunicating,
+        Circuit::PusherSteerer,
+    ];
+
     /// The command-line name.
     pub fn name(self) -> &'static str {
         match self {
@@ -71,6 +108,13 @@ impl Circuit {
             Circuit::PushTrack => "push-track",
             Circuit::Align => "align",
             Circuit::AsyncOnline => "async-online",
+            Circuit::Spr => "spr",
+            Circuit::Graze => "graze",
+            Circuit::Spin => "spin",
+            Circuit::Steer => "steer",
+            Circuit::TwoMTheta => "two-m-theta",
+            Circuit::TwoMCommunicating => "two-m-communicating",
+            Circuit::PusherSteerer => "pusher-steerer",
         }
     }
 
@@ -81,6 +125,13 @@ impl Circuit {
             Circuit::PushTrack => push_track::SPACE,
             Circuit::Align => align::SPACE,
             Circuit::AsyncOnline => async_online::SPACE,
+            Circuit::Spr => spr::SPACE,
+            Circuit::Graze => graze::SPACE,
+            Circuit::Spin => spin::SPACE,
+            Circuit::Steer => steer::SPACE,
+            Circuit::TwoMTheta => two_m_theta::SPACE,
+            Circuit::TwoMCommunicating => two_m_communicating::SPACE,
+            Circuit::PusherSteerer => pusher_steerer::SPACE,
         }
     }
 
@@ -91,6 +142,13 @@ impl Circuit {
             Circuit::PushTrack => push_track::SPEC,
             Circuit::Align => align::SPEC,
             Circuit::AsyncOnline => async_online::SPEC,
+            Circuit::Spr => spr::SPEC,
+            Circuit::Graze => graze::SPEC,
+            Circuit::Spin => spin::SPEC,
+            Circuit::Steer => steer::SPEC,
+            Circuit::TwoMTheta => two_m_theta::SPEC,
+            Circuit::TwoMCommunicating => two_m_communicating::SPEC,
+            Circuit::PusherSteerer => pusher_steerer::SPEC,
         }
     }
 
@@ -102,6 +160,13 @@ impl Circuit {
             Circuit::PushTrack => push_track::DEFAULT_SAMPLES,
             Circuit::Align => align::DEFAULT_SAMPLES,
             Circuit::AsyncOnline => async_online::DEFAULT_SAMPLES,
+            Circuit::Spr => spr::DEFAULT_SAMPLES,
+            Circuit::Graze => graze::DEFAULT_SAMPLES,
+            Circuit::Spin => spin::DEFAULT_SAMPLES,
+            Circuit::Steer => steer::DEFAULT_SAMPLES,
+            Circuit::TwoMTheta => two_m_theta::DEFAULT_SAMPLES,
+            Circuit::TwoMCommunicating => two_m_communicating::DEFAULT_SAMPLES,
+            Circuit::PusherSteerer => pusher_steerer::DEFAULT_SAMPLES,
         }
     }
 
@@ -112,6 +177,15 @@ impl Circuit {
             Circuit::PushTrack => push_track::Config::draw(seed, model).run(),
             Circuit::Align => align::Config::draw(seed, model).run(),
             Circuit::AsyncOnline => async_online::Config::draw(seed, model).run(),
+            Circuit::Spr => spr::Config::draw(seed, model).run(),
+            Circuit::Graze => graze::Config::draw(seed, model).run(),
+            Circuit::Spin => spin::Config::draw(seed, model).run(),
+            Circuit::Steer => steer::sample(seed, model),
+            Circuit::TwoMTheta => {
+                two_m_theta::Config::draw(seed, model).run(two_m_theta::Team::Theta)
+            }
+            Circuit::TwoMCommunicating => two_m_communicating::sample(seed, model),
+            Circuit::PusherSteerer => pusher_steerer::sample(seed, model),
         }
     }
 }
@@ -126,11 +200,11 @@ impl FromStr for Circuit {
     type Err = String;
 
     fn from_str(s: &str) -> Result<Self, String> {
-        let measured = Circuit::FIGURE_10.map(Circuit::name).join(", ");
-        match Circuit::FIGURE_10.into_iter().find(|c| c.name() == s) {
+        let measured = Circuit::ALL.map(Circuit::name).join(", ");
+        match Circuit::ALL.into_iter().find(|c| c.name() == s) {
             Some(c) => Ok(c),
-            None if ALL_NAMES.contains(&s) => Err(format!(
-                "no configuration space for `{s}` yet; measured circuits: {measured}, or all"
+            None if s == "pusher" || s == "steerer" => Err(format!(
+                "`{s}` is half of Protocol Pusher/Steerer: its space is measured as pusher-steerer"
             )),
             None => Err(format!(
                 "unknown circuit `{s}`: expected one of {measured}, or all"

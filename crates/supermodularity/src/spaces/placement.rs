@@ -67,10 +67,7 @@ impl Placement {
 
     /// Adds the second robot, if there is one, in contact and square to its face.
     pub fn add_other(&self, run: &mut Runner, size: [f64; 2], model: Model) -> Option<RobotId> {
-        let c = self.other?;
-        let pose =
-            scene::faces(size)[c.face].robot_pose(c.along, scene::contact_standoff(model), 0.0);
-        Some(scene::add_robot(run, "other", model, pose))
+        Some(scene::add_at_contact(run, "other", size, model, self.other?))
     }
 
     /// For a sample's detail line: "face F aim A m from B° gap G m".
