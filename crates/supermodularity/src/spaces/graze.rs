@@ -26,8 +26,13 @@
 //!
 //! # Measured
 //!
-//! See the crate's BENCHMARKS.md "Supermodularity" for the cost and `mobot supermodularity
-//! graze` for the fraction; the figures are in [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity graze`, 100 samples, TOMMY and LILY in turn):
+//! **93/100 = 0.93, 95 % interval [0.86, 0.97]** (TOMMY 47/50, LILY 46/50). Six of the seven
+//! failures have the second robot on the box: standing on the same face ahead, it closes the
+//! graze's switches (a "recontact" on a robot), or its echo ends the sonar's corner detector early
+//! (a pass-the-end report 300-600 mm short of the end); the seventh recontacted at the far
+//! corner itself, nearer the next face than its own. Without a second robot graze is right
+//! every time in this sample.
 
 use mobot_circuits::{GrazeParams, Grazed, Slide, graze};
 use mobot_sim::{Pose, Shape};

@@ -30,7 +30,12 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity pusher-steerer`, 40 samples, TOMMY and LILY in
+//! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**: face errors at the end 0.9-8.3°, the
+//! box centre up to 440 mm off the Steerer's path on the way (it trails on the inside of the
+//! curve). The six Pusher placements beyond 120 mm (up to 145 mm) succeeded too, with face
+//! errors of 2.0-8.3°, near the bound: tests/steer.rs's 10/20 at 120-200 mm on its longer 90°
+//! arc is where this space's edge would be. Recovers from a poor placement, as Figure 11 says.
 
 use mobot_circuits::{Path, PusherParams, SteerParams, pusher, steerer};
 use mobot_core::bus::Pose as CorePose;

@@ -25,7 +25,13 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity spin`, 100 samples, TOMMY and LILY in turn):
+//! **86/100 = 0.86, 95 % interval [0.78, 0.91]** (TOMMY 43/50, LILY 43/50). The failures sit at
+//! one edge of the space: all 14 start with the robot nearly straight out from the end (53-65°
+//! above the face's line): spin's fixed 180 mm run-on and 125° turn, made for a robot that has
+//! rolled round the corner, bring it back onto the corner or the face it left (once, at 63°, its
+//! three retries found nothing within 30 s); from 53-65° 13 of 27 succeed. From 15-52° it
+//! reacquired the next face every time. Successes touch the next face 13-103 mm from the corner.
 
 use mobot_circuits::{Slide, SpinParams, spin};
 use mobot_sim::{Pose, Shape};

@@ -19,7 +19,12 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity spr`, 100 samples, TOMMY and LILY in turn):
+//! **47/100 = 0.47, 95 % interval [0.38, 0.57]** (TOMMY 24/50, LILY 23/50): prim-push's coin
+//! toss (42/100 on its own space), its interval overlapping prim-push's and below push-track's.
+//! Squaring up to the face does not choose the sign of the torque; where the robot stands does.
+//! 19 samples were still pushing at 20 s (a second robot pushing back through the box: SPR
+//! makes a stalled push again), which makes a sample dear (0.6 CPU-s on average).
 
 use mobot_circuits::{AlignParams, PushParams, spr};
 use mobot_sim::{Pose, Shape};

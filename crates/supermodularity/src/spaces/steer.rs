@@ -25,7 +25,12 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity steer`, 40 samples, TOMMY and LILY in turn):
+//! **40/40 = 1.00, 95 % interval [0.91, 1.00]**; the Steerer's largest true cross-track error
+//! in a run was 16-62 mm (mean of the runs' maxima 34 mm), 41 % of the bound at worst,
+//! on paths of 1.4-4.0 m. The bound is loose on purpose: on tests/steer.rs's 5.3 m and 15.24 m
+//! paths the dead-reckoning drift alone reaches 204 and 561 mm, and these shorter paths (kept
+//! short for the cost of a sample) leave it little room to grow.
 
 use mobot_sim::ROBOT_DIAMETER;
 

@@ -11,7 +11,9 @@
 //! force-limited at 70 N, so neither moves it alone and the pair can. Relocating it is moving
 //! what that leaves free: each robot anywhere on its half of the face (its centre 150 mm from the
 //! middle to half a robot width from the end: the experiment starts them at ±300 mm), its
-//! heading within ±5° of the normal, its outline 0.5-20 mm off; the centre of friction offset
+//! heading within ±3° of the normal (align's bound: the robots arrive square by align) and its
+//! outline 0.5-2 mm off (in contact, both front switches closed, as Figure 12 starts); the
+//! centre of friction offset
 //! sideways up to ±240 mm (a fifth of the face: the experiment's range; by moment balance the
 //! pair holds the box straight without stepping only within about ±130 mm) and up to a quarter of
 //! the depth fore and aft; the object–robot friction μ_c 0.1-0.9; another model.
@@ -61,8 +63,8 @@ pub const DEFAULT_SAMPLES: u64 = 40;
 /// The space in words.
 pub const SPACE: &str = "the 2M-theta experiment's 1200 x 600 mm, 20 kg box on mu_s 0.5 (98 N), \
 two robots force-limited at 70 N square against its long rear face, one on each half (centre \
-150 mm from the middle to half a robot width from the end), each within 5 deg of the normal and \
-0.5-20 mm off; centre of friction up to 240 mm sideways and a quarter of the depth fore and aft; \
+150 mm from the middle to half a robot width from the end), each within 3 deg of the normal and \
+0.5-2 mm off; centre of friction up to 240 mm sideways and a quarter of the depth fore and aft; \
 mu_c 0.1-0.9";
 
 /// The specification in words.
