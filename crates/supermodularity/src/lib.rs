@@ -26,6 +26,26 @@
 //! module says what failed and why. Another seed gives the same order (`--seed 1`: 38/100
 //! [0.29, 0.48], 74/100 [0.65, 0.82], 98/100 [0.93, 0.99], 40/40 [0.91, 1.00]).
 //!
+//! The other circuits and protocols (`mobot supermodularity all` measures them after Figure 10's
+//! four; same seed, models and default counts):
+//!
+//! | circuit | functioned correctly | 95 % Wilson interval |
+//! |---|---|---|
+//! | SPR (align ∥ prim-push) | 47/100 | [0.38, 0.57] |
+//! | graze | 93/100 | [0.86, 0.97] |
+//! | spin | 86/100 | [0.78, 0.91] |
+//! | steer | 40/40 | [0.91, 1.00] |
+//! | 2Mθ | 18/40 | [0.31, 0.60] |
+//! | communicating 2M (footnote 2) | 27/40 | [0.52, 0.80] |
+//! | Pusher/Steerer | 40/40 | [0.91, 1.00] |
+//!
+//! SPR sits with prim-push, as Figure 5 says (modular, not supermodular); graze and spin are
+//! near complete but for an edge each (a second robot in graze's way; spin from straight out of
+//! a corner); the Steerer and Pusher/Steerer complete; 2Mθ, on relocated starts and centres of
+//! friction, well below its experiment, and the communicating pair on the same configurations
+//! above it (every 2Mθ success and 9 more, for about 59 kbit a run; the intervals overlap).
+//! Each space's module says what failed and why.
+//!
 //! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
 //! are 0.40 [0.33, 0.48], 0.71 [0.63, 0.77], 0.93 [0.88, 0.96] and 0.85 [0.74, 0.92]: CAMEL
 //! brings ASYNC-ONLINE down to 11/20, and its interval then overlaps push-track's. The order is

@@ -8,7 +8,11 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity two-m-communicating`, 40 samples, TOMMY and LILY
+//! in turn): **27/40 = 0.68, 95 % interval [0.52, 0.80]** (TOMMY 16/20, LILY 11/20), against
+//! 2Mθ's 18/40 [0.31, 0.60] on the very same configurations: every sample 2Mθ passed the
+//! communicating pair passed too, and 9 more. It sent 48-106 kbit a run (mean 59 kbit). The
+//! intervals overlap at 40 samples, so the order between the two is suggested, not shown.
 
 use crate::model::Model;
 use crate::spaces::Trial;

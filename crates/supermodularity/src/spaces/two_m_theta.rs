@@ -29,7 +29,15 @@
 //!
 //! # Measured
 //!
-//! In [`DEFAULT_SAMPLES`]'s doc.
+//! 2026-12-12, seed 0 (`mobot supermodularity two-m-theta`, 40 samples, TOMMY and LILY in
+//! turn): **18/40 = 0.45, 95 % interval [0.31, 0.60]** (TOMMY 12/20, LILY 6/20). With the
+//! centre of friction within the pair's ±130 mm window 15/21 succeed, beyond it 3/19 (the
+//! experiment, with the robots at ±300 mm and ±1°: 24/26 and 10/14). Of the 22 failures 12 turned
+//! the box away (55-60°: the steps along the face did not stop the turn), 5 were short of 3 m
+//! at 110 s (0.2-2.5 m done, the box turned 0-53°: the pair jammed), and 5 went the 3 m turned
+//! 5.0-9.7°, past the bound. Where the robots stand matters: an early trial of this
+//! space with headings up to ±5° and gaps up to 20 mm gave 1/6. 2Mθ is not near complete here,
+//! and is not fixed in this crate: the numbers are for the circuits' owners (issue 4).
 
 use std::cell::Cell;
 use std::rc::Rc;
