@@ -46,6 +46,10 @@
 //! above it (every 2Mθ success and 9 more, for about 59 kbit a run; the intervals overlap).
 //! Each space's module says what failed and why.
 //!
+//! Relocated to CAMEL alone (`--model camel`, seed 0, small counts, 2026-12-12): graze 19/20,
+//! SPR 6/20, **spin 6/20** (its fixed run-on and 125° turn are a ring robot's), steer 8/8,
+//! **Pusher/Steerer 4/8**; 2Mθ and the communicating 2M were not measured on CAMEL.
+//!
 //! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
 //! are 0.40 [0.33, 0.48], 0.71 [0.63, 0.77], 0.93 [0.88, 0.96] and 0.85 [0.74, 0.92]: CAMEL
 //! brings ASYNC-ONLINE down to 11/20, and its interval then overlaps push-track's. The order is

@@ -8,11 +8,14 @@
 //! configuration is drawn from its own seed ([`crate::seed::sample_seed`]); the world and the
 //! circuits' own random choices are seeded from it too.
 //!
-//! What every space shares: the object's [`Surface`](crate::scene::Surface) is drawn from
-//! [`SURFACE_RANGES`](crate::scene::SURFACE_RANGES); the robot model is the sample's
-//! ([`Models::for_sample`](crate::model::Models::for_sample)); the other robots are of the same
-//! model and run the same circuit (the report's "replicated" circuit: the new circuits present
-//! at the new location).
+//! What the spaces share: the object's [`Surface`](crate::scene::Surface) is drawn from
+//! [`SURFACE_RANGES`](crate::scene::SURFACE_RANGES) (2Mθ, steer and Pusher/Steerer narrow it to
+//! their protocols' premises: a box the pair can move and one robot cannot, a floor friction the
+//! Pusher can overcome with the Steerer's brake; each module says how); the robot model is the
+//! sample's ([`Models::for_sample`](crate::model::Models::for_sample)); other robots are of the
+//! same model and run the same circuit (the report's "replicated" circuit: the new circuits
+//! present at the new location), except in graze's and spin's spaces, where a second robot only
+//! stands in contact, in the way or not.
 
 pub mod align;
 pub mod async_online;
@@ -218,8 +221,10 @@ impl FromStr for Circuit {
 pub struct Trial {
     /// Whether the circuit functioned correctly (the space's specification).
     pub success: bool,
-    /// The quantity the specification judges (degrees: the object's clockwise rotation, or
-    /// align's final |θ|).
+    /// The quantity the specification judges: degrees for the rotations (the object's clockwise
+    /// turn; align's final |θ|; 2Mθ's heading change; Pusher/Steerer's face error), millimetres
+    /// for the distances (graze: how far along it moved; spin: its centre from the next face;
+    /// steer: its largest cross-track error).
     pub value: f64,
     /// One line: the configuration drawn and how the run ended.
     pub detail: String,
