@@ -698,13 +698,15 @@ impl RobotModule {
     }
 
     /// One physics step of the wheels and servos. `heading` is (cos θ, sin θ); `vel` the body's
-    /// (vx, vy, ω) now; `ext` an external force and torque acting on it. Returns the velocity
-    /// after the wheels' and motors' impulses.
+    /// (vx, vy, ω) now; `ext` an external force and torque acting on it; `contact_spin` what
+    /// the contacts added to ω in the last step (they add it again in this step's solve, after
+    /// these impulses). Returns the velocity after the wheels' and motors' impulses.
     pub(crate) fn actuate(
         &mut self,
         heading: [f64; 2],
         vel: [f64; 3],
         ext: [f64; 3],
+        contact_spin: f64,
         dt: f64,
         g: f64,
     ) -> [f64; 3] {
@@ -721,9 +723,6 @@ impl RobotModule {
         let j_max = self.spec.wheel_grip * m * g * dt;
         let j_side = (-m * v_side).clamp(-j_max, j_max);
         let v_side = v_side + j_side / m;
-        // Turning: the treads' scrub opposes the spin (Coulomb, up to `turn_scrub`).
-        let k_max = self.spec.turn_scrub * dt;
-        let w = w + (-inertia * w).clamp(-k_max, k_max) / inertia;
         let debounce = self.spec.stall_debounce;
         let mut out = [0.0; 2];
         for (i, axis) in Axis::ALL.into_iter().enumerate() {
@@ -748,7 +747,17 @@ impl RobotModule {
             );
             out[i] = v + dt * effort / inertia;
         }
-        let (v_along, w) = (out[0], out[1]);
+        let (v_along, mut w) = (out[0], out[1]);
+        // Turning: the treads' scrub is Coulomb friction up to `turn_scrub` against the motor's
+        // torque and the contacts' together (the contacts add `contact_spin` again in this
+        // step's solve, after these impulses), as an object's floor friction is solved: a
+        // contact torque the scrub can hold leaves the heading still. (Against the spin before
+        // the contacts only, such a torque crept the heading by τ·dt/I a step, unseen by the
+        // servo.) A ring robot has no scrub and turns freely.
+        let k_max = self.spec.turn_scrub * dt;
+        if k_max > 0.0 {
+            w += (-inertia * (w + contact_spin)).clamp(-k_max, k_max) / inertia;
+        }
         [c * v_along - s * v_side, s * v_along + c * v_side, w]
     }
 

@@ -779,3 +779,53 @@ fn camel_drives_and_turns_against_its_tread_scrub() {
     assert!((cruise_effort - spec.turn_scrub).abs() < 0.01 * spec.turn_scrub);
     assert_eq!(robot.with_bus(|b| b.sonar_count()), 0);
 }
+
+/// CAMEL pushing a box with one end of its blade at 35° off the face: the contact's friction,
+/// at that end's 250 mm lever, turns it clockwise with a torque below what its tread scrub and
+/// rotation servo hold together (μ_c · 225 N · 0.25 m ≈ 17 N·m against 15.7 + 31.4 N·m). The
+/// heading stays put. (The scrub once acted only on the spin before the contacts' solve, so a
+/// steady contact torque crept the heading by τ·dt/I a step, unseen by the servo: 1.6° in
+/// this push.)
+#[test]
+fn camel_holds_its_heading_against_a_contact_torque_its_scrub_can_hold() {
+    let mut w = world();
+    let spec = RobotSpec::camel().noiseless();
+    let Chassis::Rectangle { length, width } = spec.chassis else {
+        unreachable!()
+    };
+    let boxed = w
+        .add_object(
+            "box",
+            &ObjectSpec::new(
+                Shape::Box {
+                    width: 0.6,
+                    depth: 1.2,
+                },
+                20.0,
+            ),
+            Pose::default(),
+        )
+        .unwrap();
+    let theta = 35f64.to_radians();
+    // The blade's right end 2 mm off the box's face x = −0.3.
+    let reach = length / 2.0 * theta.cos() + width / 2.0 * theta.sin();
+    let start = Pose {
+        x: -0.3 - reach - 0.002,
+        y: 0.0,
+        theta,
+    };
+    let (id, bus) = w.add_robot("camel", &spec, start).unwrap();
+    let robot = Robot::new(bus);
+    let (out, _) = run(&mut w, pin!(robot.translate().by(150.0).vel(80.0)), 1000);
+    let turned = w.turned(id).unwrap().to_degrees();
+    let moved = w.pose(boxed).unwrap();
+    println!(
+        "CAMEL at 35°: {out:?}, heading turned {turned:+.3}°, box at ({:+.3}, {:+.3}) m, turned {:+.2}°",
+        moved.x,
+        moved.y,
+        w.turned(boxed).unwrap().to_degrees()
+    );
+    assert_eq!(out, Ok(Outcome::Completed));
+    assert!(moved.x > 0.05, "the push moved the box");
+    assert!(turned.abs() < 0.2, "heading turned {turned}°");
+}
