@@ -89,6 +89,12 @@ impl BumperLayout {
         self.count
     }
 
+    /// The bearing of switch `id` from the heading, in (−180°, 180°] (0 for a switch the
+    /// layout does not hold).
+    pub fn bearing(&self, id: SwitchId) -> Degrees {
+        Degrees(self.bearings.get(id.0 as usize).copied().unwrap_or(0.0))
+    }
+
     /// The front pair (left, right).
     pub fn front_pair(&self) -> (SwitchId, SwitchId) {
         (SwitchId(self.front_left), SwitchId(self.front_right))

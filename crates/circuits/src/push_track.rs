@@ -8,11 +8,44 @@
 //! 4), so the robot slides along the face as it pushes, toward its end: the push ends on a
 //! contact break (the robot slid past the end of the face, every switch open) or an impediment
 //! (the object would not move).
+//!
+//! # On a blade (section 7's transformation)
+//!
+//! "On a robot such as CAMEL, whose bumper geometry is essentially a flat blade, the effect of
+//! pushing against an object may be different from that of, say, TOMMY [...] by transforming
+//! circuits into other equivalent circuits, we have 'ported' our strategies" (section 7). Two
+//! vertices of push-track change on a blade; align before it and prim-push after it do not.
+//!
+//! - **Choosing the pushing direction.** A ring turns in place without moving its rim, so on
+//!   TOMMY it is one rotation, made touching the face. A blade turned in place sweeps its
+//!   leading end forward into the face (50 mm for CAMEL's 40° turn, its end switches 250 mm from
+//!   the centre), and the turn stalls against the object at once, leaving the robot square to
+//!   push straight on (so 8/20 runs slid to the end). On a blade the rotation is replaced by a
+//!   sequence that makes the same turn off the face: back off by
+//!   [`clear`](PushTrackParams::clear) ; rotate ; approach at the new heading until the leading
+//!   end switch closes ([`turn_to_push`]).
+//! - **The angle.** A disc touches a flat face level with its centre, whatever its heading; a
+//!   blade at an angle touches it with its leading end, which trails the centre by
+//!   `ρ sin(β − α)` along the face when the heading is α off the normal, β being that end
+//!   switch's bearing and ρ its distance from the centre (36.9° and 250 mm on CAMEL). The
+//!   push's line then passes nearer the middle of the face than a ring's would, and from the
+//!   face's first half it turns the object the wrong way for longer; that turns the face under
+//!   the held heading until the push is inside the friction cone and the slide stops (at 35° on
+//!   CAMEL 18/20 runs slid to the end; the two that stuck had started 280-290 mm into the first
+//!   half). So on a blade the line of pushing is at least β +
+//!   [`blade_margin`](PushTrackParams::blade_margin) off the normal ([`pushing_angle`]): the
+//!   leading end starts level with the centre or ahead of it toward the slide, as a ring's
+//!   contact does, and stays so until the face has turned by the margin.
+//!
+//! Then the blade's end touches the face as the ring's rim does, one point of contact at an
+//! angle outside the friction cone, and the same `(prim-push)` slides it along the face to the
+//! end: 20/20 runs on CAMEL in `tests/portability.rs`, as on TOMMY and LILY.
 
-use mobot_core::bus::Bus;
+use mobot_core::bus::{BumperShape, Bus, Direction};
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
-use crate::align::{AlignParams, Aligned, align};
+use crate::align::{AlignParams, Aligned, align, approach};
+use crate::contact::BumperLayout;
 use crate::prim_push::{PushParams, prim_push};
 use crate::rng::Rng;
 
@@ -36,6 +69,12 @@ pub struct PushTrackParams {
     /// Control ticks with every switch open that count as a contact break (the bumpers bounce
     /// for a tick or two as the contact moves from switch to switch).
     pub break_ticks: u32,
+    /// On a blade: how far to back off before turning to the pushing angle, mm (more than the
+    /// blade's end sweeps forward in the turn; see the module docs). Unused on a ring.
+    pub clear: f32,
+    /// On a blade: the line of pushing is at least the leading end switch's bearing plus this
+    /// many degrees off the normal (see the module docs). Unused on a ring.
+    pub blade_margin: f32,
     /// The push.
     pub push: PushParams,
     /// The align before it.
@@ -48,6 +87,8 @@ impl Default for PushTrackParams {
             angle: 35.0,
             slide: Slide::Left,
             break_ticks: 5,
+            clear: 80.0,
+            blade_margin: 3.0,
             push: PushParams::default(),
             align: AlignParams::default(),
         }
@@ -63,7 +104,8 @@ pub enum Tracked {
     Impediment,
 }
 
-/// `(push-track)` = `(align)` ; `(prim-push)` at `p.angle` to the face.
+/// `(push-track)` = `(align)` ; `(prim-push)` at [`pushing_angle`] to the face (`p.angle` on
+/// a ring).
 pub async fn push_track<B: Bus>(
     r: &Robot<B>,
     p: &PushTrackParams,
@@ -74,12 +116,9 @@ pub async fn push_track<B: Bus>(
         return Ok(Tracked::ContactBreak);
     }
     // Choose the pushing direction: turn off the normal toward the side to slide to.
-    let turn = match p.slide {
-        Slide::Left => p.angle,
-        Slide::Right => -p.angle,
-    };
-    r.tolerate_impediments(r.rotate().by(turn).vel(p.align.rotate_vel))
-        .await?;
+    if !turn_to_push(r, p).await? {
+        return Ok(Tracked::ContactBreak);
+    }
     // (prim-push), heading held, until every switch has been open for `break_ticks` ticks.
     let mut open_for = 0;
     let contact_broken = |s: &MotionStatus| {
@@ -94,4 +133,52 @@ pub async fn push_track<B: Bus>(
         Outcome::Until(_) => Tracked::ContactBreak,
         _ => Tracked::Impediment,
     })
+}
+
+/// The angle between the line of pushing and the face normal on this robot, degrees: `p.angle`
+/// on a ring; on a blade at least the leading end switch's bearing plus
+/// [`blade_margin`](PushTrackParams::blade_margin) (see the module docs).
+pub fn pushing_angle(layout: &BumperLayout, p: &PushTrackParams) -> f32 {
+    if layout.shape() == BumperShape::Ring {
+        return p.angle;
+    }
+    // Sliding left the heading turns counter-clockwise, leading with the right end.
+    let (left, right) = layout.front_pair();
+    let leading = match p.slide {
+        Slide::Left => right,
+        Slide::Right => left,
+    };
+    p.angle
+        .max(libm::fabsf(layout.bearing(leading).0) + p.blade_margin)
+}
+
+/// Push-track's choice of the pushing direction: from square on the face, turn
+/// [`pushing_angle`] off the normal toward the slide side. On a ring, one rotation in place; on
+/// a blade, the transformed sequence back off ; rotate ; approach (see the module docs).
+/// Returns whether the robot touches the face at the end (a ring always does: it turned in
+/// place).
+pub async fn turn_to_push<B: Bus>(
+    r: &Robot<B>,
+    p: &PushTrackParams,
+) -> Result<bool, MotionError<B::Error>> {
+    let layout = BumperLayout::of_robot(r);
+    let angle = pushing_angle(&layout, p);
+    let turn = match p.slide {
+        Slide::Left => angle,
+        Slide::Right => -angle,
+    };
+    let rotate = r.tolerate_impediments(r.rotate().by(turn).vel(p.align.rotate_vel));
+    if layout.shape() == BumperShape::Ring {
+        rotate.await?;
+        return Ok(true);
+    }
+    r.tolerate_impediments(
+        r.translate()
+            .by(p.clear)
+            .dir(Direction::Reverse)
+            .vel(p.align.approach_vel),
+    )
+    .await?;
+    rotate.await?;
+    approach(r, &p.align).await
 }

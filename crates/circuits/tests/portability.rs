@@ -1,7 +1,23 @@
 //! Portability (report section 7): the same circuit code on TOMMY, LILY and CAMEL, each reading
 //! its own bumper geometry from the bus, with the success rate per model. CAMEL's flat blade
-//! gets the transformed align: its front pair is the blade's end pair and every turn runs with a
-//! gentle forward press (see `align`'s module docs).
+//! gets transformed circuits, chosen by the bus's `BumperShape`: align's front pair is the
+//! blade's end pair and every turn runs with a gentle forward press (see `align`'s module docs);
+//! push-track makes its turn to the pushing angle off the face (back off ; rotate ; approach) and
+//! pushes at no less than its leading end switch's bearing plus a margin, 39.9° instead of 35°
+//! (see `push_track`'s module docs).
+//!
+//! Measured (2026-12-12, seeds 0-19, deterministic):
+//!
+//! - align, final |θ| within atan(δ/w) = 2.98°: TOMMY 20/20, LILY 20/20, CAMEL 19/20 (the one
+//!   failure approached from −58.8° and gave up after every reacquire);
+//! - push-track, contact break at the face's left end with the box turned clockwise: TOMMY
+//!   20/20, LILY 20/20, CAMEL 20/20 (box turned 24-38° clockwise). Before the transformation
+//!   CAMEL managed 2/20 (its turn in place stalled against the box and it pushed straight on;
+//!   measured before mobot-sim's tread scrub held its heading against contact torques); with
+//!   the turn made off the face but at the ring's 35°, 18/20; at 39.9° but turning in place,
+//!   8/20.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
 
 mod common;
 
@@ -134,12 +150,13 @@ fn push_track_once(spec: &RobotSpec, seed: u64) -> (Option<Tracked>, f64, f64) {
     (end.get(), along, w.turned(boxed).unwrap().to_degrees())
 }
 
-/// Push-track is ported to the ring robots only. On CAMEL's blade, turned 35° off the face, one
-/// corner digs in instead of sliding (2/20 runs slid to the end when measured; most turned the
-/// box the wrong way): the blade needs its own transformed slide, which is not written yet.
+/// Push-track on every model with the same specification. CAMEL runs the transformed circuit
+/// (`push_track`'s module docs: the turn to the pushing angle made off the face, and the angle
+/// at least the leading end's bearing): before it, one corner dug in and 2/20 runs slid to the
+/// end.
 #[test]
-fn push_track_runs_on_both_ring_models() {
-    let models = [RobotSpec::tommy(), RobotSpec::lily()];
+fn push_track_runs_on_every_model() {
+    let models = [RobotSpec::tommy(), RobotSpec::lily(), RobotSpec::camel()];
     let seeds = 20u64;
     let mut rates = Vec::new();
     for spec in &models {
@@ -171,8 +188,8 @@ fn push_track_runs_on_both_ring_models() {
             &format!("portability: push-track on {}", spec.model),
             seeds as usize,
             ok,
-            "slid to the face's end and turned the box clockwise (CAMEL: not ported)",
-            "section 7: the same circuits on every robot",
+            "slid to the face's end and turned the box clockwise",
+            "section 7: the same circuits on every robot (CAMEL transformed for its blade)",
         );
         rates.push((spec.model, ok));
     }

@@ -213,6 +213,8 @@ fn push_track(f: &mut Fields<'_>, p: &mut PushTrackParams) -> PyResult<()> {
     f.num("angle", &mut p.angle)?;
     f.slide("slide", &mut p.slide)?;
     f.count("break_ticks", &mut p.break_ticks)?;
+    f.num("clear", &mut p.clear)?;
+    f.num("blade_margin", &mut p.blade_margin)?;
     f.nested("push", &mut p.push, push as Read<'_, _>)?;
     f.nested("align", &mut p.align, align as Read<'_, _>)
 }

@@ -28,7 +28,8 @@ def align(r: Robot, **params: Any) -> str:
 
 def push_track(r: Robot, **params: Any) -> str:
     """``(push-track)`` = align ; prim-push at `angle`°: "contact_break" or "impediment".
-    Settings: ``PushTrackParams`` (angle, slide, break_ticks, push={...}, align={...})."""
+    Settings: ``PushTrackParams`` (angle, slide, break_ticks, clear, blade_margin, push={...},
+    align={...})."""
     return r._circuit("push-track", params=params)  # type: ignore[no-any-return]
 
 
