@@ -16,8 +16,18 @@
 //!   measured before mobot-sim's tread scrub held its heading against contact torques); with
 //!   the turn made off the face but at the ring's 35°, 18/20; at 39.9° but turning in place,
 //!   8/20.
+//! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s (`measure_async_online_on_two_camels`,
+//!   ignored: about 3 minutes): two TOMMYs 10/10 turned it clockwise, mean 509° (1.70°/s), 2-5
+//!   spins per run finding nothing; two CAMELs 8/10 clockwise, mean 31° (0.10°/s), 6-14 spins
+//!   finding nothing. ASYNC-ONLINE is **not** ported to CAMEL: its `push_track_sensing` (in
+//!   `protocols/async_online.rs`) still makes the ring's turn in place, not `turn_to_push`.
+//!   Patched locally to call `turn_to_push` and start from `pushing_angle`, two CAMELs turned it
+//!   clockwise in 10/10 runs, mean 98° (0.33°/s), one run 479°; what remains is the spin:
+//!   about ten spins a run still find nothing, and the search after a missed spin is by sonar,
+//!   which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its heading.
 //!
-//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
+//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture` (and
+//! `-- --ignored --nocapture measure_async_online_on_two_camels` for the couch).
 
 mod common;
 
@@ -195,5 +205,143 @@ fn push_track_runs_on_every_model() {
     }
     for (model, ok) in rates {
         assert!(ok as u64 * 100 >= 95 * seeds, "{model}: {ok}/{seeds}");
+    }
+}
+
+/// ASYNC-ONLINE's scene (`tests/async_online.rs`) with two robots of `spec`: a couch of 20-30 kg
+/// at a seeded heading, the robots at seeded contacts on its faces (at least half a robot's
+/// width from a corner and 610 mm apart), their outlines 2 mm off, facing within ±5° of the
+/// normal. Runs the protocol for `limit` s; returns the couch's clockwise turn, degrees, and
+/// how many spins found nothing.
+fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
+    use mobot_circuits::{AsyncOnlineParams, AsyncStep, async_online_observed};
+    use mobot_sim::runner::Runner;
+    use mobot_sim::{COUCH_SIZE, ObjectSpec, Shape, World, WorldConfig};
+    let half_width = match spec.chassis {
+        Chassis::Disc { radius } => radius,
+        Chassis::Rectangle { width, .. } => width / 2.0,
+    };
+    let mut pick = Rng::new(seed ^ 0xA5_0411);
+    let mass = pick.uniform(20.0, 30.0) as f64;
+    let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let couch_pose = Pose {
+        x: 0.0,
+        y: 0.0,
+        theta: heading,
+    };
+    let couch = run
+        .world_mut()
+        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), couch_pose)
+        .unwrap();
+    let ([a, b], (sin, cos)) = (COUCH_SIZE, heading.sin_cos());
+    let mut starts: Vec<([f64; 2], f64)> = Vec::new();
+    while starts.len() < 2 {
+        // Faces counter-clockwise from the bottom one: (point, inward normal, along, length).
+        let s = pick.uniform(0.0, (2.0 * (a + b)) as f32) as f64;
+        let (p, normal, along, len) = if s < a {
+            ([-a / 2.0 + s, -b / 2.0], 90.0f64, s, a)
+        } else if s < a + b {
+            ([a / 2.0, -b / 2.0 + (s - a)], 180.0, s - a, b)
+        } else if s < 2.0 * a + b {
+            ([a / 2.0 - (s - a - b), b / 2.0], -90.0, s - a - b, a)
+        } else {
+            (
+                [-a / 2.0, b / 2.0 - (s - 2.0 * a - b)],
+                0.0,
+                s - 2.0 * a - b,
+                b,
+            )
+        };
+        let n = normal.to_radians();
+        let c = [
+            p[0] - (spec.chassis.front() + 0.002) * n.cos(),
+            p[1] - (spec.chassis.front() + 0.002) * n.sin(),
+        ];
+        let crowded = starts
+            .iter()
+            .any(|(q, _)| (q[0] - c[0]).hypot(q[1] - c[1]) < 0.61);
+        if along >= half_width && along <= len - half_width && !crowded {
+            starts.push((c, normal));
+        }
+    }
+    let missed = std::rc::Rc::new(std::cell::Cell::new(0u32));
+    for (i, (c, normal)) in starts.into_iter().enumerate() {
+        let jitter = pick.uniform(-5.0, 5.0) as f64;
+        let pose = Pose {
+            x: cos * c[0] - sin * c[1],
+            y: sin * c[0] + cos * c[1],
+            theta: heading + (normal + jitter).to_radians(),
+        };
+        let id = run.add_robot(&format!("robot{i}"), spec, pose).unwrap();
+        let params = AsyncOnlineParams {
+            seed: seed.wrapping_mul(31).wrapping_add(i as u64),
+            ..AsyncOnlineParams::default()
+        };
+        let missed = missed.clone();
+        run.spawn(id, move |r| async move {
+            let program = async_online_observed(&r, &params, |step| {
+                if step == AsyncStep::Spun(false) {
+                    missed.set(missed.get() + 1);
+                }
+            });
+            match program.await {
+                Ok(never) => match never {},
+                Err(e) => Err::<(), _>(e),
+            }
+        })
+        .unwrap();
+    }
+    run.run_for(limit).unwrap();
+    (
+        -run.world().turned(couch).unwrap().to_degrees(),
+        missed.get(),
+    )
+}
+
+/// A measurement, not a check (minutes of simulation; run it by name with `--ignored`):
+/// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene. See the
+/// module docs for what it measured and why CAMEL lags.
+#[test]
+#[ignore]
+fn measure_async_online_on_two_camels() {
+    let limit = 300.0;
+    for spec in [RobotSpec::tommy(), RobotSpec::camel()] {
+        let runs: Vec<_> = std::thread::scope(|s| {
+            let spec = &spec;
+            let handles: Vec<_> = (0..2u64)
+                .map(|k| {
+                    s.spawn(move || {
+                        (0..10u64)
+                            .filter(|seed| seed % 2 == k)
+                            .map(|seed| (seed, couch_once(spec, seed, limit)))
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap())
+                .collect()
+        });
+        for (seed, (turned, missed)) in &runs {
+            println!(
+                "{} seed {seed}: couch turned {turned:+.1}° clockwise, {missed} spins found nothing",
+                spec.model
+            );
+        }
+        let clockwise = runs.iter().filter(|(_, (t, _))| *t > 0.0).count();
+        let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / runs.len() as f64;
+        println!(
+            "ASYNC-ONLINE, two {}s, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
+            spec.model,
+            runs.len(),
+            mean / limit
+        );
     }
 }
