@@ -937,12 +937,13 @@ fn servo(
         && target * a.v_ref >= 0.0;
     // Anti-windup of the rate-limited reference: a reference that must pass through zero (a
     // stop, or a drive the other way) while something holds the robot back (the servo at its
-    // limit, the robot slower than the reference in the reference's own sense) starts its ramp
-    // from the velocity the robot actually has. Without this a robot stopped against a wall
-    // would go on pressing it until the reference had ramped down from the old speed
-    // (`speed/accel`, 1.3 s at the defaults) and a drive back would stall against the wall
-    // meanwhile. A braking `'by` move keeps its sign and is left alone: held, it stalls.
-    let held = a.motor.saturated && (a.v_ref - v) * a.v_ref > 0.0;
+    // limit, the robot moving the reference's way but slower) starts its ramp from the velocity
+    // the robot actually has. Without this a robot stopped against a wall would go on pressing
+    // it until the reference had ramped down from the old speed (`speed/accel`, 1.3 s at the
+    // defaults) and a drive back would stall against the wall meanwhile. A robot pushed back
+    // against its reference is overpowered, not held: it keeps resisting. A braking `'by` move
+    // keeps its sign and is left alone: held, it stalls.
+    let held = a.motor.saturated && v * a.v_ref >= 0.0 && v.abs() < a.v_ref.abs();
     if held && target * a.v_ref <= 0.0 {
         a.v_ref = v;
     }
