@@ -15,14 +15,50 @@
 //! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-896 s (mean
 //!   645 s, 1.67°/s); the largest turn back (counter-clockwise from the furthest point reached)
 //!   in any run was 56°. Without the protocol's repeated graze, 17/20 (mean 686 s);
-//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.69°/s, 3 robots 1.39°/s
-//!   (−18%), 4 robots 1.32°/s (−22%). More robots are **not** faster here. What was measured:
-//!   more impediments and missed spins per run (impediments 3.9, 8.7, 12.3; missed spins 4.2,
-//!   5.5, 8.2). A likely reason, not measured: one TOMMY (180 N) already moves the couch
-//!   (≤ 147 N of floor friction) at its full pushing speed, so extra pushers add traffic, not
-//!   speed;
+//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.69°/s (per seed 0.90-2.24),
+//!   3 robots 1.39°/s (0.55-1.88, −18%), 4 robots 1.32°/s (0.73-2.19, −22%); one robot alone
+//!   1.64°/s (1.45-1.75). More robots are **not** faster here, so the test asserts only that
+//!   they turn it the same way. Impediments per run 3.9, 8.7, 12.3; grazes 7.1, 19.8, 26.6;
+//!   missed spins 4.2, 5.5, 8.2 (2, 3, 4 robots);
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
 //!   in the next 300 s (mean 336°, 1.12°/s).
+//!
+//! # Why more robots are not faster (diagnosis)
+//!
+//! The rate test also prints [`Traffic`]: every robot classified at every control tick
+//! (touching another robot, drive saturated, pushing the goal's way, pushing against it, free)
+//! and the couch's turn booked under the number of robots pushing the goal's way at the time.
+//! The ignored `traffic_by_robot_count` prints the same for 1-4 robots by hand, optionally with
+//! robot 0 halted and every step traced (`ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 ASYNC_ROBOTS=4
+//! [ASYNC_HALT=60] [ASYNC_TRACE=1] cargo test -p mobot-circuits --test async_online --
+//! --ignored traffic --nocapture`). Seeds 0-9, 300 s, 1, 2, 3, 4 robots:
+//!
+//! - **simultaneous pushes do add up.** While one robot pushes the goal's way the couch turns at
+//!   2.3-2.6°/s in the 2-4 robot runs (3.0°/s alone), while two do at 3.7-3.8°/s, while three
+//!   at 3.8-5.4°/s. So the hypothesis that one TOMMY, a velocity source up to 180 N, already
+//!   pushes the couch as fast as several is wrong: a second pusher at the same time adds ~40%.
+//!   Nor could a drive that slows under load (a DC motor's v = v0 (1 − F/F_stall)) make more
+//!   robots faster: it can only help while two or more push at once, and that is 9%, 9% and 11%
+//!   of the time with 2, 3, 4 robots (and a push slowed by its load is a saturated servo, which
+//!   footnote 7's detector reports as an impediment). It was not made;
+//! - **what does not grow is the duty.** The time with at least one robot pushing the goal's
+//!   way is 39% alone, 51% with 2, 44% with 3, 48% with 4; each robot's own share of pushing
+//!   falls from 39% alone to 30%, 18% and 15%. Pushing against the goal's sense is rare (1-3%
+//!   of robot time), saturated drives rarer (≤ 1%). (Ticks with no push counted still carry
+//!   4-28% of the turn at 0.1-0.75°/s: contacts the classification does not count as pushes,
+//!   such as align turning against the face.);
+//! - **where the time goes instead.** Touching another robot (queued behind it on a face: all
+//!   slide the same way): 2%, 17%, 24% of robot time with 2, 3, 4 robots. And recovery: alone a
+//!   robot spends 76% of its program time in push-track (align included), with 2-4 robots
+//!   47-49%; the rest goes to spins (27-33%), grazes (9-16%) and sonar searches (9-10%; none
+//!   alone), because the others move the couch while a robot goes round a corner or backs off.
+//!   Each extra robot's push time is paid for with everybody's recovery time.
+//!
+//! A weakness seen on the way: the sonar search can latch onto a robot that stands still. A
+//! servo change (an anti-windup of the reference, tried and reverted) shifted the halted-robot
+//! runs chaotically and the other robot then carried on in only 16/20; traced (seed 8,
+//! `ASYNC_HALT=60 ASYNC_TRACE=1`), it found the halted robot by sonar, pushed it for 2 s,
+//! slid off (contact break), spun into nothing and searched again, for 300 s.
 
 mod common;
 
@@ -30,6 +66,7 @@ use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{AsyncOnlineParams, AsyncStep, Grazed, Rng, Tracked, async_online_observed};
+use mobot_core::bus::{Axis, BumperRing};
 use mobot_core::tasks::{Either, race};
 use mobot_core::units::Seconds;
 use mobot_sim::runner::{RobotId, Runner};
@@ -64,6 +101,142 @@ struct Run {
     seeks: u32,
     /// Clockwise rotation at the mark time, degrees.
     at_mark: Option<f64>,
+    /// Where the robots' time went and which pushes turned the couch.
+    traffic: Traffic,
+}
+
+/// The robots' control rate, Hz.
+const CONTROL_HZ: f64 = 100.0;
+
+/// The most robots a run's [`Traffic`] counts pushing at once.
+const MAX_ROBOTS: usize = 4;
+
+/// What the robots were doing, tick by tick (control ticks of all robots summed), and how the
+/// couch's rotation splits by the number of robots pushing it the goal's way at the time.
+/// Classified in this order: touching another robot (centres within a diameter and 15 mm);
+/// the drive saturated (impeded, or accelerating a load at the torque limit); pushing (a bumper
+/// closed and the drive pressing forward with more than [`PUSH_N`]), with or against the
+/// goal's sense by the side of the couch's centre its line of action passes; else free.
+#[derive(Clone, Copy, Debug, Default)]
+struct Traffic {
+    robot_ticks: u32,
+    touching_robot: u32,
+    saturated: u32,
+    pushing_with: u32,
+    pushing_against: u32,
+    free: u32,
+    /// Ticks during which k robots pushed the goal's way, k = 0..=MAX_ROBOTS.
+    ticks_by_pushers: [u32; MAX_ROBOTS + 1],
+    /// Clockwise turn made during those ticks, degrees.
+    turn_by_pushers: [f64; MAX_ROBOTS + 1],
+    /// Robot-seconds spent in push-track (align included), spin, graze and sonar search.
+    phase_secs: [f64; 4],
+}
+
+/// A forward drive force above this, N, with a bumper closed, counts as a push.
+const PUSH_N: f64 = 10.0;
+
+impl Traffic {
+    /// Adds `other`'s counts to these.
+    fn add(&mut self, o: &Traffic) {
+        self.robot_ticks += o.robot_ticks;
+        self.touching_robot += o.touching_robot;
+        self.saturated += o.saturated;
+        self.pushing_with += o.pushing_with;
+        self.pushing_against += o.pushing_against;
+        self.free += o.free;
+        for (p, q) in self.phase_secs.iter_mut().zip(o.phase_secs) {
+            *p += q;
+        }
+        for (n, m) in self.ticks_by_pushers.iter_mut().zip(o.ticks_by_pushers) {
+            *n += m;
+        }
+        for (d, e) in self.turn_by_pushers.iter_mut().zip(o.turn_by_pushers) {
+            *d += e;
+        }
+    }
+
+    /// One control tick: classifies every robot and books the couch's clockwise turn `cw_step`
+    /// (degrees) under the number pushing the goal's way.
+    fn tick(&mut self, run: &Runner, couch: BodyId, ids: &[RobotId], cw_step: f64) {
+        let w = run.world();
+        let centre = w.pose(couch).unwrap();
+        let poses: Vec<Pose> = ids
+            .iter()
+            .map(|&id| w.pose(run.body(id).unwrap()).unwrap())
+            .collect();
+        let mut pushers = 0;
+        for (i, &id) in ids.iter().enumerate() {
+            self.robot_ticks += 1;
+            let p = poses[i];
+            let near_robot = poses
+                .iter()
+                .enumerate()
+                .any(|(j, q)| j != i && (p.x - q.x).hypot(p.y - q.y) < ROBOT_DIAMETER + 0.015);
+            let mut bus = w.robot_bus(run.body(id).unwrap()).unwrap();
+            let motor = bus.motor(Axis::Translation);
+            let touching = !bus.read_bumpers().unwrap().is_empty();
+            if near_robot {
+                self.touching_robot += 1;
+            } else if motor.saturated {
+                self.saturated += 1;
+            } else if touching && motor.effort > PUSH_N {
+                // Torque about the couch's centre of a force along the heading: clockwise < 0.
+                let (rx, ry) = (p.x - centre.x, p.y - centre.y);
+                let torque = rx * p.theta.sin() - ry * p.theta.cos();
+                if torque < 0.0 {
+                    self.pushing_with += 1;
+                    pushers += 1;
+                } else {
+                    self.pushing_against += 1;
+                }
+            } else {
+                self.free += 1;
+            }
+        }
+        let k = pushers.min(MAX_ROBOTS);
+        self.ticks_by_pushers[k] += 1;
+        self.turn_by_pushers[k] += cw_step;
+    }
+
+    fn print(&self, label: &str) {
+        let f = |x: u32| 100.0 * x as f64 / self.robot_ticks.max(1) as f64;
+        println!(
+            "{label}: robot time {:.0}% pushing the goal's way, {:.0}% pushing against it, {:.0}% saturated, {:.0}% touching another robot, {:.0}% free",
+            f(self.pushing_with),
+            f(self.pushing_against),
+            f(self.saturated),
+            f(self.touching_robot),
+            f(self.free)
+        );
+        let secs: f64 = self.phase_secs.iter().sum();
+        let g = |x: f64| 100.0 * x / secs.max(1e-9);
+        println!(
+            "{label}: program time {:.0}% push-track (align included), {:.0}% spin, {:.0}% graze, {:.0}% sonar search",
+            g(self.phase_secs[0]),
+            g(self.phase_secs[1]),
+            g(self.phase_secs[2]),
+            g(self.phase_secs[3])
+        );
+        let total: f64 = self.turn_by_pushers.iter().sum();
+        let ticks: u32 = self.ticks_by_pushers.iter().sum();
+        for (k, (&n, &turn)) in self
+            .ticks_by_pushers
+            .iter()
+            .zip(&self.turn_by_pushers)
+            .enumerate()
+        {
+            if n == 0 {
+                continue;
+            }
+            println!(
+                "{label}:   {k} pushing the goal's way: {:.0}% of the time, {:.0}% of the turn, {:.2}°/s while so",
+                100.0 * n as f64 / ticks.max(1) as f64,
+                100.0 * turn / total,
+                turn / (n as f64 / CONTROL_HZ)
+            );
+        }
+    }
 }
 
 /// Where a robot starts: a point on the couch's outline (object frame), its face's inward
@@ -120,7 +293,7 @@ fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
         ..WorldConfig::default()
     })
     .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
+    let mut run = Runner::new(world, CONTROL_HZ).unwrap();
     let couch_pose = Pose {
         x: 0.0,
         y: 0.0,
@@ -172,8 +345,26 @@ fn reorient(
         let log = log.clone();
         let halt_at = if i == 0 { halt.0 } else { None };
         run.spawn(id, move |r| async move {
+            let mut last = r.now()?;
             let program = async_online_observed(&r, &params, |step| {
                 let mut l = log.get();
+                // The step that just ended began when the one before it ended.
+                let Ok(now) = r.now();
+                let phase = match step {
+                    AsyncStep::Tracked(_) | AsyncStep::InsideCone => 0,
+                    AsyncStep::Spun(_) => 1,
+                    AsyncStep::Grazed(_) => 2,
+                    AsyncStep::Sought(_) => 3,
+                };
+                l.traffic.phase_secs[phase] += now.since(last).0 as f64;
+                if std::env::var("ASYNC_TRACE").is_ok() {
+                    println!(
+                        "TRACE robot {i} {:.1}s (+{:.1}s): {step:?}",
+                        now.0 as f64 * 1e-6,
+                        now.since(last).0
+                    );
+                }
+                last = now;
                 match step {
                     AsyncStep::Tracked(Tracked::ContactBreak) => l.breaks += 1,
                     AsyncStep::Tracked(Tracked::Impediment) => l.impediments += 1,
@@ -203,9 +394,12 @@ fn reorient(
         ..Run::default()
     };
     let mut furthest = 0.0f64;
+    let mut last_cw = 0.0;
     while run.world().time() < limit {
         run.tick().unwrap();
         let cw = -run.world().turned(couch).unwrap().to_degrees();
+        out.traffic.tick(&run, couch, &ids, cw - last_cw);
+        last_cw = cw;
         furthest = furthest.max(cw);
         out.back = out.back.max(furthest - cw);
         if out.at_mark.is_none() && run.world().time() >= mark {
@@ -229,7 +423,42 @@ fn reorient(
         spins_missed: l.spins_missed,
         inside_cone: l.inside_cone,
         seeks: l.seeks,
+        traffic: Traffic {
+            phase_secs: l.traffic.phase_secs,
+            ..out.traffic
+        },
         ..out
+    }
+}
+
+/// Diagnosis, not an experiment (run by hand: `ASYNC_SEEDS=0..3 ASYNC_LIMIT=120 cargo test -p
+/// mobot-circuits --test async_online -- --ignored traffic --nocapture`): where the robots' time
+/// goes with 1-4 robots, and how fast the couch turns with k robots pushing it the goal's way.
+#[test]
+#[ignore]
+fn traffic_by_robot_count() {
+    let seeds = std::env::var("ASYNC_SEEDS").unwrap_or_else(|_| "0..3".into());
+    let (a, b) = seeds.split_once("..").expect("ASYNC_SEEDS as a..b");
+    let seeds = a.parse::<u64>().unwrap()..b.parse::<u64>().unwrap();
+    let limit: f64 = std::env::var("ASYNC_LIMIT").map_or(120.0, |s| s.parse().unwrap());
+    // Optionally halt robot 0 at this time, and count only from then.
+    let halt: Option<f64> = std::env::var("ASYNC_HALT").ok().map(|s| s.parse().unwrap());
+    let most: usize = std::env::var("ASYNC_ROBOTS").map_or(MAX_ROBOTS, |s| s.parse().unwrap());
+    for robots in 1..=most.min(MAX_ROBOTS) {
+        let runs = over_seeds(seeds.clone(), |seed| {
+            reorient(seed, robots, limit, Halt(halt), false, 0.0)
+        });
+        let mut t = Traffic::default();
+        for r in &runs {
+            print(r);
+            t.add(&r.traffic);
+        }
+        println!(
+            "{robots} robots: {:.2}°/s over {} seeds × {limit} s",
+            mean(runs.iter().map(|r| r.turned / r.time)),
+            runs.len()
+        );
+        t.print(&format!("{robots} robots"));
     }
 }
 
@@ -337,8 +566,8 @@ const SAME_WAY_DEG: f64 = 90.0;
 /// is the same (e.g., the object rotates), but perhaps at a faster rate". What is asserted is the
 /// first part: with 3 and 4 robots running the same program the couch turns the same way,
 /// clockwise in every run and by at least `SAME_WAY_DEG` in at least 90 % of runs. The rate
-/// against the robot count is printed; it is **not** faster here (see the module docs), so that
-/// is not asserted.
+/// against the robot count is printed with its spread over the seeds, and the [`Traffic`] that
+/// explains it; it is **not** faster here (see the module docs), so that is not asserted.
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
@@ -347,12 +576,18 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
         });
         let rate = mean(runs.iter().map(|r| r.turned / r.time));
+        let mut traffic = Traffic::default();
+        for r in &runs {
+            traffic.add(&r.traffic);
+        }
+        traffic.print(&format!("ASYNC-ONLINE, {robots} robots"));
         let lowest = runs
             .iter()
             .map(|r| r.turned / r.time)
             .fold(f64::INFINITY, f64::min);
+        let highest = runs.iter().map(|r| r.turned / r.time).fold(0.0, f64::max);
         println!(
-            "ASYNC-ONLINE, {robots} robots: {:.2}°/s clockwise on average over {} seeds × {RATE_WINDOW} s (lowest {lowest:.2}°/s; impediments {:.1}, grazes {:.1}, spins missed {:.1} per run)",
+            "ASYNC-ONLINE, {robots} robots: {:.2}°/s clockwise on average over {} seeds × {RATE_WINDOW} s ({lowest:.2}-{highest:.2}°/s; impediments {:.1}, grazes {:.1}, spins missed {:.1} per run)",
             rate,
             runs.len(),
             mean(runs.iter().map(|r| r.impediments as f64)),

@@ -78,8 +78,12 @@
 //! without the repeated graze 17/20 (seeds 0 and 4 spent 1200 s in the alternation above, with
 //! 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in 20/20.
 //! Three and four robots turn it the same way but **not faster**: 1.39 and 1.32°/s against two
-//! robots' 1.69°/s (seeds 0-9, 300 s), with more impediments and missed spins per run;
-//! section 7's "perhaps at a faster rate" is not reproduced.
+//! robots' 1.69°/s and one robot's 1.64°/s (seeds 0-9, 300 s); section 7's "perhaps at a faster
+//! rate" is not reproduced. Not because one robot already pushes the couch at full speed (two
+//! pushing at once turn it ~40% faster than one), but because the time with at least one robot
+//! pushing stays at 44-51% with 2-4 robots (39% alone): the robots queue behind each other on
+//! a face and spend the rest spinning, grazing and searching for a couch the others have moved
+//! (the diagnosis in tests/async_online.rs).
 //!
 //! # Stopping
 //!
