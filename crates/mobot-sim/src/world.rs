@@ -190,6 +190,8 @@ struct Body {
     last_rot: [f64; 2],
     /// A robot's modules, shared with its [`SimBus`] handles.
     robot: Option<Arc<Mutex<RobotModule>>>,
+    /// A robot's sensor timing in physics steps (from its spec and the step length).
+    schedule: SenseSchedule,
     /// The footprint in the body frame (counter-clockwise), for recordings and pictures.
     outline: Vec<[f64; 2]>,
     /// The twist (world frame: vx, vy, ω) handed to rapier this step, and what rapier's contact
@@ -197,6 +199,33 @@ struct Body {
     /// friction counts as load.
     v_before: [f64; 3],
     contact_dv: [f64; 3],
+}
+
+/// When a robot's sensors sample, in physics steps: its spec's periods divided by the step
+/// length once (when the robot is added or the rate changes) instead of at every step.
+#[derive(Clone, Debug, Default)]
+struct SenseSchedule {
+    /// The bumpers are sampled on steps that are a multiple of this (unless the world says).
+    bumper_steps: u64,
+    /// The sonar ring's period.
+    sonar_period_steps: u64,
+    /// Sonar unit `k` pings on the steps whose remainder modulo the period is `sonar_slots[k]`.
+    sonar_slots: Vec<u64>,
+}
+
+impl SenseSchedule {
+    fn new(spec: &RobotSpec, dt: f64) -> Self {
+        let sonar = &spec.sonar;
+        let n = sonar.units.len();
+        let period_steps = libm::round(sonar.period / dt).max(1.0) as u64;
+        Self {
+            bumper_steps: libm::round(spec.bumper_period / dt).max(1.0) as u64,
+            sonar_period_steps: period_steps,
+            sonar_slots: (0..n)
+                .map(|k| (k as u64 * period_steps) / n.max(1) as u64)
+                .collect(),
+        }
+    }
 }
 
 /// The physical world: rapier2d seen from above (no gravity in the plane) with floor friction from
@@ -341,6 +370,12 @@ impl World {
         self.config.physics_hz = hz;
         self.dt = 1.0 / hz;
         self.physics.integration_parameters.dt = self.dt as f32;
+        for b in self.bodies.iter_mut() {
+            if let Some(m) = &b.robot {
+                let m = m.lock().unwrap_or_else(|e| e.into_inner());
+                b.schedule = SenseSchedule::new(&m.spec, self.dt);
+            }
+        }
         Ok(())
     }
 
@@ -431,6 +466,7 @@ impl World {
             turned: 0.0,
             last_rot: [rot.cos() as f64, rot.sin() as f64],
             robot: None,
+            schedule: SenseSchedule::default(),
             outline: Vec::new(),
             v_before: [0.0; 3],
             contact_dv: [0.0; 3],
@@ -626,6 +662,7 @@ impl World {
             [0.0; 2],
         );
         self.bodies[id.0].robot = Some(module.clone());
+        self.bodies[id.0].schedule = SenseSchedule::new(spec, self.dt);
         // First sample, so the bus reads sensible values before the first step (the broad phase
         // only knows colliders after a step, so the bumpers and sonar read nothing yet).
         self.sense_robots_from(id.0, id.0 + 1, true);
@@ -668,9 +705,8 @@ impl World {
             let filter = QueryFilter::default()
                 .exclude_rigid_body(b.handle)
                 .exclude_sensors();
-            let bumper_steps = self
-                .bumper_steps
-                .unwrap_or_else(|| libm::round(m.spec.bumper_period / dt).max(1.0) as u64);
+            let schedule = &b.schedule;
+            let bumper_steps = self.bumper_steps.unwrap_or(schedule.bumper_steps);
             let mask = if all || steps % bumper_steps == 0 {
                 self.bumper_mask(&m.spec, &to_world, &rot, filter)
             } else {
@@ -678,12 +714,10 @@ impl World {
             };
             // Sonar: unit k pings when the step count passes its slot in the ring's period.
             let sonar = &m.spec.sonar;
-            let n = sonar.units.len();
-            let period_steps = libm::round(sonar.period / dt).max(1.0) as u64;
+            let phase = steps % schedule.sonar_period_steps;
             let mut pings: Vec<(usize, Option<f64>)> = Vec::new();
-            for (k, u) in sonar.units.iter().enumerate() {
-                let offset = (k as u64 * period_steps) / n.max(1) as u64;
-                if steps % period_steps != offset {
+            for (k, (u, &slot)) in sonar.units.iter().zip(&schedule.sonar_slots).enumerate() {
+                if phase != slot {
                     continue;
                 }
                 // The nearest echo across the beam.
