@@ -18,13 +18,14 @@
 //!   8/20.
 //! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s (`measure_async_online_on_two_camels`,
 //!   ignored: about 3 minutes): two TOMMYs 10/10 turned it clockwise, mean 509° (1.70°/s), 2-5
-//!   spins per run finding nothing; two CAMELs 8/10 clockwise, mean 31° (0.10°/s), 6-14 spins
-//!   finding nothing. ASYNC-ONLINE is **not** ported to CAMEL: its `push_track_sensing` (in
-//!   `protocols/async_online.rs`) still makes the ring's turn in place, not `turn_to_push`.
-//!   Patched locally to call `turn_to_push` and start from `pushing_angle`, two CAMELs turned it
-//!   clockwise in 10/10 runs, mean 98° (0.33°/s), one run 479°; what remains is the spin:
-//!   about ten spins a run still find nothing, and the search after a missed spin is by sonar,
-//!   which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its heading.
+//!   spins per run finding nothing. Two CAMELs, with `push_track_sensing` (in
+//!   `protocols/async_online.rs`) making the blade's transformed turn (`turn_to_push`, from
+//!   `pushing_angle`): 10/10 clockwise, mean 98° (0.33°/s), one run 479°, 0-14 spins finding
+//!   nothing (with the ring's turn in place: 8/10, mean 31°, 0.10°/s). ASYNC-ONLINE is so far
+//!   only half ported to CAMEL: about ten spins a run still find nothing (a landing with the
+//!   blade's end on the couch's corner loses the face), and the search after a missed spin is
+//!   by sonar, which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its
+//!   heading.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture` (and
 //! `-- --ignored --nocapture measure_async_online_on_two_camels` for the couch).

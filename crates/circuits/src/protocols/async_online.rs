@@ -102,7 +102,7 @@ use crate::align::{AlignParams, Aligned, align, approach};
 use crate::contact::BumperLayout;
 use crate::graze::{GrazeParams, Grazed, graze};
 use crate::prim_push::{PushParams, prim_push};
-use crate::push_track::{PushTrackParams, Slide, Tracked};
+use crate::push_track::{PushTrackParams, Slide, Tracked, pushing_angle, turn_to_push};
 use crate::rng::Rng;
 use crate::spin::{SpinParams, spin};
 
@@ -373,15 +373,18 @@ pub async fn push_track_sensing<B: Bus>(
         Slide::Left => 1.0,
         Slide::Right => -1.0,
     };
-    r.tolerate_impediments(r.rotate().by(side * t.angle).vel(t.align.rotate_vel))
-        .await?;
+    // Turn to the pushing angle (on a blade: back off ; rotate ; approach, section 7).
+    if !turn_to_push(r, t).await? {
+        return Ok(not_found);
+    }
     // (prim-push), heading held, until contact break (every switch open for `break_ticks`) or
     // the push has come inside the cone. The face lies on the side away from the slide: its
     // normal's bearing is −side·off_normal. Bearings beyond 80° are the contact rolling round
     // the corner at the end, not the face.
     let layout = BumperLayout::of_robot(r);
+    let angle = pushing_angle(&layout, t);
     let (mut open_for, mut inside_for) = (0, 0);
-    let mut off_normal = t.angle;
+    let mut off_normal = angle;
     let watch = |s: &MotionStatus| {
         open_for = if s.bumpers.is_empty() {
             open_for + 1
@@ -393,7 +396,7 @@ pub async fn push_track_sensing<B: Bus>(
         }
         let off = layout.contact_bearing(s.bumpers).map(|b| -side * b.0);
         if let Some(off) = off.filter(|o| *o < 80.0) {
-            off_normal = off.max(t.angle);
+            off_normal = off.max(angle);
         }
         inside_for = if off.is_some_and(|o| libm::fabsf(o) < p.cone) {
             inside_for + 1
