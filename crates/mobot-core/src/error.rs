@@ -76,6 +76,19 @@ pub(crate) fn positive(name: &'static str, value: f32) -> Result<f32, ArgError> 
     }
 }
 
+/// Checks that `value` is finite and not negative.
+pub(crate) fn at_least_zero(name: &'static str, value: f32) -> Result<f32, ArgError> {
+    if finite(name, value)? < 0.0 {
+        Err(ArgError {
+            name,
+            problem: Problem::Negative,
+            value,
+        })
+    } else {
+        Ok(value)
+    }
+}
+
 /// Checks that `value` is finite.
 pub(crate) fn finite(name: &'static str, value: f32) -> Result<f32, ArgError> {
     if value.is_finite() {

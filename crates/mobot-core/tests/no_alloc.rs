@@ -82,3 +82,32 @@ fn a_hundred_thousand_ticks_allocate_nothing() {
     let stats = robot.bus_stats();
     assert!(stats.writes_skipped > stats.writes_sent * 100, "{stats:?}");
 }
+
+#[test]
+fn compliant_motions_allocate_nothing() {
+    let robot = Robot::new(MockBus::new());
+    let mut ended = 0u32;
+    let n = allocations_in(|| {
+        for i in 0..1000u32 {
+            // Braked and free in turn, each ended by its predicate after a few ticks.
+            let level = if i % 2 == 0 { 40.0 } else { 0.0 };
+            let m = robot
+                .translate()
+                .compliant(level)
+                .until(|s: &mobot_core::MotionStatus| s.ticks >= 3);
+            let mut m = pin!(m);
+            for _ in 0..10 {
+                robot.with_bus(|b| b.inner_mut().advance(mobot_core::units::Seconds(0.01)));
+                let waker = std::task::Waker::noop();
+                let mut cx = std::task::Context::from_waker(waker);
+                if std::future::Future::poll(m.as_mut(), &mut cx).is_ready() {
+                    ended += 1;
+                    break;
+                }
+            }
+            while robot.pop_event().is_some() {}
+        }
+    });
+    assert_eq!(n, 0, "the core allocated {n} times");
+    assert_eq!(ended, 1000);
+}

@@ -3,7 +3,7 @@
 use super::MotionKind;
 use crate::bus::{Direction, Drive};
 use crate::defaults::Defaults;
-use crate::error::{ArgError, finite, positive};
+use crate::error::{ArgError, at_least_zero, finite, positive};
 
 /// Figure 14's `'on-exit`: what to do when the motion ends without an impediment.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -23,7 +23,8 @@ pub enum OnExit {
 pub struct MotionArgs {
     /// Which motion.
     pub kind: MotionKind,
-    /// `'by`: signed distance (mm or degrees); negative goes the other way. No default.
+    /// `'by`: signed distance (mm or degrees); negative goes the other way. No default. With
+    /// `'compliant`, how far the axis must be pushed (in `'dir`) for the motion to end.
     pub by: Option<f32>,
     /// `'vel`: speed, positive.
     pub vel: Option<f32>,
@@ -35,6 +36,9 @@ pub struct MotionArgs {
     pub torque: Option<f32>,
     /// `'on-exit`.
     pub on_exit: OnExit,
+    /// `'compliant`: leave the axis compliant instead of driving it (section 5.3, property 5):
+    /// it yields to any push above this force (torque units); 0 leaves it free. `None`: drive it.
+    pub compliant: Option<f32>,
 }
 
 impl MotionArgs {
@@ -48,6 +52,7 @@ impl MotionArgs {
             dir: None,
             torque: None,
             on_exit: OnExit::Stop,
+            compliant: None,
         }
     }
 
@@ -62,6 +67,10 @@ impl MotionArgs {
             Some(by) => Some(finite("by", by)?),
             None => None,
         };
+        let compliant = match self.compliant {
+            Some(level) => Some(at_least_zero("compliant", level)?),
+            None => None,
+        };
         Ok(Resolved {
             kind: self.kind,
             by,
@@ -73,6 +82,7 @@ impl MotionArgs {
                 self.torque.unwrap_or(d.torque),
             )?,
             on_exit: self.on_exit,
+            compliant,
         })
     }
 }
@@ -96,14 +106,46 @@ pub struct Resolved {
     pub torque: f32,
     /// `'on-exit`.
     pub on_exit: OnExit,
+    /// `'compliant`, if given: the force the axis yields at (0: free), checked not negative.
+    pub compliant: Option<f32>,
 }
 
 impl Resolved {
-    /// What the axis is told: a distance move when `'by` is given, else run in `'dir`.
+    /// What the axis is told: a distance move when `'by` is given, else run in `'dir`. A
+    /// compliant motion is free (`Drive::Compliant`) at level 0; above it, a zero-distance move
+    /// that resets the axis's travel and leaves it holding still, at the level as its torque
+    /// limit, so that it yields to a push above that ([`torque_limit`](Self::torque_limit)).
     pub fn drive(&self) -> Drive {
-        match self.by {
-            Some(by) => Drive::Distance(by * self.dir.sign()),
-            None => Drive::Velocity(self.dir),
+        match (self.compliant, self.by) {
+            (Some(level), _) if level == 0.0 => Drive::Compliant,
+            (Some(_), _) => Drive::Distance(0.0),
+            (None, Some(by)) => Drive::Distance(by * self.dir.sign()),
+            (None, None) => Drive::Velocity(self.dir),
+        }
+    }
+
+    /// The torque limit the axis runs with: the compliance level of a braked compliant motion,
+    /// else `'torque`.
+    pub fn torque_limit(&self) -> f32 {
+        match self.compliant {
+            Some(level) if level > 0.0 => level,
+            _ => self.torque,
+        }
+    }
+
+    /// Whether a compliant motion with `'by` has been pushed that far: travel `position` (axis
+    /// units) at least `by` in `'dir` (a compliant axis reports no `done` of its own).
+    pub fn pushed_by(&self, position: f32) -> bool {
+        match (self.compliant, self.by) {
+            (Some(_), Some(by)) => {
+                let want = by * self.dir.sign();
+                if want >= 0.0 {
+                    position >= want
+                } else {
+                    position <= want
+                }
+            }
+            _ => false,
         }
     }
 }

@@ -85,6 +85,20 @@ impl<'r, B: Bus, U: Until> Motion<'r, B, U> {
         self
     }
 
+    /// `'compliant`: leave the axis compliant instead of driving it (section 5.3, property 5:
+    /// the Steerer "controls the heading of its wheels, but does not control their rate of
+    /// rotation"). The axis holds still but yields to any push above `level` (torque units, as
+    /// `'torque`); at 0 it is free and resists nothing. `'vel`, `'accel` and `'dir` are not used
+    /// to drive; with `'by` the motion ends once the axis has been pushed that far. When the motion
+    /// ends (by its predicate, an impediment, an error or cancellation) the axis stops and its
+    /// `'torque` is written back. A module that cannot leave the axis free reports its own error
+    /// (e.g. `NotSupported`) at the start. Negative or NaN is an [`ArgError`](crate::ArgError)
+    /// naming `compliant`.
+    pub fn compliant(mut self, level: f32) -> Self {
+        self.args.compliant = Some(level);
+        self
+    }
+
     /// Every keyword at once (keeps the `'until` given separately).
     pub fn args(mut self, args: MotionArgs) -> Self {
         self.args = MotionArgs {

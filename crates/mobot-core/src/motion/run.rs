@@ -26,6 +26,8 @@ pub struct MotionRun {
     started: Instant,
     ticks: u32,
     active: bool,
+    /// The axis's `'torque` is back (or is to be left at the compliance level).
+    restored: bool,
 }
 
 impl MotionRun {
@@ -47,8 +49,12 @@ impl MotionRun {
             let at = bus.now()?;
             bus.write_param(Param::new(axis, ParamKind::Speed), resolved.vel)?;
             bus.write_param(Param::new(axis, ParamKind::Accel), resolved.accel)?;
-            bus.write_param(Param::new(axis, ParamKind::Torque), resolved.torque)?;
+            bus.write_param(Param::new(axis, ParamKind::Torque), resolved.torque_limit())?;
             bus.start(axis, resolved.drive())?;
+            if matches!(resolved.compliant, Some(level) if level > 0.0) {
+                // Braked: the zero-distance start reset the travel; now hold still at the level.
+                bus.stop(axis)?;
+            }
             Ok(at)
         });
         robot.report_write_out();
@@ -68,6 +74,7 @@ impl MotionRun {
                     started: at,
                     ticks: 0,
                     active: true,
+                    restored: false,
                 })
             }
             Err(e) => {
@@ -101,13 +108,18 @@ impl MotionRun {
             let axis = bus.status(kind.axis())?;
             let bumpers = bus.read_bumpers()?;
             let now = bus.now()?;
+            // A compliant axis has no `'by` move of its own: it is done once pushed that far.
+            let done = match self.resolved.compliant {
+                Some(_) => self.resolved.pushed_by(axis.position),
+                None => axis.done,
+            };
             let status = MotionStatus {
                 motion: kind,
                 distance: axis.position,
                 velocity: axis.velocity,
                 time: now.since(self.started),
                 stalled: axis.stalled,
-                done: axis.done,
+                done,
                 bumpers,
                 ticks: self.ticks,
             };
@@ -179,7 +191,11 @@ impl MotionRun {
     ) -> MotionResult<T, B::Error> {
         let stopped = match self.resolved.on_exit {
             super::OnExit::Stop => self.stop_axis(robot),
-            super::OnExit::Continue => Ok(()),
+            // Left running: a compliant axis stays compliant, at its level, for the next motion.
+            super::OnExit::Continue => {
+                self.restored = true;
+                Ok(())
+            }
         };
         self.finish(robot, end, stopped.map(|()| outcome))
     }
@@ -209,6 +225,7 @@ impl MotionRun {
         result: Result<T, MotionError<B::Error>>,
     ) -> Result<T, MotionError<B::Error>> {
         self.active = false;
+        let restored = self.restore_torque(robot);
         robot.release(self.resolved.kind.axis());
         // The time of the end: the last status's if the clock cannot be read now.
         let at = robot.now().unwrap_or(self.started);
@@ -217,6 +234,20 @@ impl MotionRun {
             motion: self.resolved.kind,
             end,
         });
-        result
+        result.and_then(|v| restored.map(|()| v))
+    }
+
+    /// A braked compliant motion ran its axis at the compliance level: put `'torque` back, so
+    /// that the stopped axis holds at its full limit again (the cache skips the write if nothing
+    /// changed). Done on every end, impediment and cancellation included, once.
+    fn restore_torque<B: Bus>(&mut self, robot: &Robot<B>) -> Result<(), MotionError<B::Error>> {
+        if self.restored || self.resolved.torque_limit() == self.resolved.torque {
+            return Ok(());
+        }
+        self.restored = true;
+        let param = Param::new(self.resolved.kind.axis(), ParamKind::Torque);
+        let written = robot.with_bus(|bus| bus.write_param(param, self.resolved.torque));
+        robot.report_write_out();
+        written.map_err(MotionError::Bus)
     }
 }
