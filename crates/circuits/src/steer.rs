@@ -30,16 +30,36 @@
 //!
 //! What steers is a drive train that resists being back-driven ([`Compliance::Brake`], the
 //! default): the translation axis holds still but yields to any push above a small force
-//! (40 N). That force, applied where the Steerer sits on the leading face, turns the object
+//! (50 N). That force, applied where the Steerer sits on the leading face, turns the object
 //! toward the side the Steerer has rolled to, as a tow bar turns a trailer, and the face's
 //! friction drags the front that way too. The wheels choose where the Steerer rolls, so the
 //! leading face follows the path while the Pusher keeps pushing square to the trailing face.
-//! The price is that the Pusher must push the object's floor friction plus the brake: with
-//! TOMMY's 180 N, objects up to about 140 N of floor friction (tests/pusher_steerer.rs).
+//! The price is that the Pusher must push the object's floor friction plus the brake (see
+//! below).
 //!
-//! The robot never commands a speed, so it is compliant in the sense of property 5; the brake is
-//! the sim's stopped axis at a low torque limit, which yields at that limit without an
-//! impediment (a stopped axis does not stall).
+//! # How strong a brake: a poorly placed Pusher (Figure 11)
+//!
+//! A Pusher `y_p` off the middle of the trailing face, pushing with force `P` (the floor
+//! friction `F` plus the brake `N`), turns the object the wrong way with a moment `y_p·P`. The
+//! Steerer answers only by where it sits: rolled `y_s` along the leading face it turns the object
+//! back with `y_s·N` (and a little more through the face's friction). It can roll at most half the
+//! face before it rolls off the end and steers nothing, so the pair recovers only while
+//! `y_p·(F + N) < (w/2)·N`, i.e. `y_p < (w/2)·N/(F + N)`. For the 800 mm face of the standard box
+//! (98 N of floor friction) a 40 N brake allows `y_p` up to 116 mm, 50 N up to 135 mm, 60 N up
+//! to 152 mm; the floor's resistance to turning the box adds some margin beyond each. Measured
+//! in tests/steer.rs with the Pusher 120-200 mm off the middle: 9/20 at 40 N (every failure is
+//! the Steerer rolling off the end of the leading face while the box turns the wrong way),
+//! 19/20 at 50 N, 20/20 at 60 N. The brake is the Pusher's to pay: it must push `F + N` within
+//! its own force limit, and at 60 N a Pusher that has just traded roles in a back-and-fill
+//! (tests/pusher_steerer.rs) stalls for good in 9/20 runs. 50 N is the default: with TOMMY's
+//! 180 N, objects of up to about 130 N of floor friction.
+//!
+//! The robot never commands a speed, so it is compliant in the sense of property 5. Both kinds
+//! are the core's `'compliant` motion keyword, run in parallel with the heading servo:
+//! `r.translate().compliant(50.0)` (the brake: the axis stopped at a low torque limit, which
+//! yields at that limit without an impediment, a stopped axis does not stall) or
+//! `.compliant(0.0)` (free). The motion claims the translation axis while steering and puts its
+//! `'torque` back when steering ends.
 //!
 //! # The path and the robot's frame
 //!
@@ -48,7 +68,10 @@
 //! robot is told where it was placed, and dead-reckons from there. Everything else comes from its
 //! own encoders.
 
+use core::convert::Infallible;
+
 use mobot_core::bus::{Axis, Bus, Drive, Param, Pose, Wheelbase};
+use mobot_core::tasks::{Either, race};
 use mobot_core::units::{Degrees, Millimetres};
 use mobot_core::{ArgError, MotionError, OnExit, Problem, Robot};
 
@@ -288,7 +311,8 @@ fn dist(a: [f32; 2], b: [f32; 2]) -> f32 {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Compliance {
     /// The axis holds still but yields to any push above `torque` (translate-torque units): the
-    /// force a back-driven drive train resists with. The default, 40.
+    /// force a back-driven drive train resists with. The default, 50 (see the module docs for
+    /// why).
     Brake {
         /// The force it yields at.
         torque: f32,
@@ -324,7 +348,7 @@ impl Default for SteerParams {
     fn default() -> Self {
         SteerParams {
             start: Pose::default(),
-            compliance: Compliance::Brake { torque: 40.0 },
+            compliance: Compliance::Brake { torque: 50.0 },
             lookahead: 400.0,
             retarget_ticks: 5,
             rotate_vel: 45.0,
@@ -374,9 +398,21 @@ pub struct Steered {
     pub max_cross: f32,
 }
 
+impl Compliance {
+    /// The level of the core's `'compliant` keyword: the force it yields at, 0 for free.
+    pub fn level(self) -> f32 {
+        match self {
+            Compliance::Brake { torque } => torque,
+            Compliance::Free => 0.0,
+        }
+    }
+}
+
 /// Leaves `r`'s translation yielding as `compliance` says (see [`Compliance`]), straight on the
-/// bus: the core has no compliant motion, so this does not claim the axis. The caller must not
-/// drive translation meanwhile; [`hold`] or any translate motion ends it.
+/// bus, without claiming the axis: the caller must not drive translation meanwhile; [`hold`] or
+/// any translate motion ends it. [`steer`] uses the core's motion instead,
+/// `r.translate().compliant(compliance.level())`, which claims the axis and puts its torque back
+/// when it ends.
 pub fn comply<B: Bus>(r: &Robot<B>, compliance: Compliance) -> Result<(), B::Error> {
     r.with_bus(|bus| match compliance {
         Compliance::Free => bus.start(Axis::Translation, Drive::Compliant),
@@ -404,11 +440,40 @@ pub async fn steer<B: Bus>(
     path: &Path,
     p: &SteerParams,
 ) -> Result<Steered, MotionError<B::Error>> {
+    p.check().map_err(MotionError::Arg)?;
     if r.is_busy(Axis::Translation) {
         return Err(MotionError::AxisBusy(Axis::Translation));
     }
-    comply(r, p.compliance).map_err(MotionError::Bus)?;
-    p.check().map_err(MotionError::Arg)?;
+    // Property 5 in parallel with property 4: translation left compliant for as long as the
+    // heading follows the path; the compliant motion ends (its torque put back) when that does.
+    let steered = match race(comply_for_ever(r, p.compliance), follow(r, path, p)).await {
+        Either::Left(e) => match e? {},
+        Either::Right(out) => out?,
+    };
+    r.with_bus(|bus| bus.stop(Axis::Rotation))
+        .map_err(MotionError::Bus)?;
+    hold(r, r.get_default(mobot_core::DefaultKey::Torque)).await?;
+    Ok(steered)
+}
+
+/// `translate 'compliant`, again after an impediment (a compliant axis stalls only if a module
+/// says so; it has no speed to hold). Returns only on an error.
+async fn comply_for_ever<B: Bus>(
+    r: &Robot<B>,
+    compliance: Compliance,
+) -> Result<Infallible, MotionError<B::Error>> {
+    loop {
+        r.tolerate_impediments(r.translate().compliant(compliance.level()))
+            .await?;
+    }
+}
+
+/// The heading servo of [`steer`]: pure pursuit of `path` by the wheels' heading, until the end.
+async fn follow<B: Bus>(
+    r: &Robot<B>,
+    path: &Path,
+    p: &SteerParams,
+) -> Result<Steered, MotionError<B::Error>> {
     let (mut segment, mut max_cross) = (0usize, 0.0f32);
     let pose = loop {
         let pose = p.in_path_frame(r.odometry().map_err(MotionError::Bus)?);
@@ -434,8 +499,5 @@ pub async fn steer<B: Bus>(
         )
         .await?;
     };
-    r.with_bus(|bus| bus.stop(Axis::Rotation))
-        .map_err(MotionError::Bus)?;
-    hold(r, r.get_default(mobot_core::DefaultKey::Torque)).await?;
     Ok(Steered { pose, max_cross })
 }
