@@ -36,8 +36,12 @@
 //!   [`yield_time`](PusherSteererParams::yield_time) seconds. If it is pushed back by
 //!   [`trade_push`](PusherSteererParams::trade_push) mm, its partner has become the Pusher, and
 //!   it steers the next leg. If not, the stall had another cause (a heavy spot, a jam): it
-//!   pushes again. In the plan's last leg, a yield that nobody answers means the Steerer has
-//!   braked at the end of the plan, and the Pusher's program ends.
+//!   pushes again. In the plan's last leg, two unanswered yields with less than `trade_push` mm
+//!   of pushing between them mean the Steerer has braked at the end of the plan (the object is
+//!   held fast), and the Pusher's program ends. One is not enough: a push that moved the object
+//!   and then stalled may have met the Steerer's wheels turned across the face at the start of
+//!   its leg (against the Steerer's brake such a push can exceed the Pusher's force limit), and
+//!   pushed again it goes on.
 //! - The one asymmetry that keeps the two from yielding to each other: a Pusher yields only
 //!   after it has pushed [`trade_min_travel`](PusherSteererParams::trade_min_travel) mm in its
 //!   current stint. A robot that has just become the Pusher and meets its partner still pushing
@@ -61,19 +65,21 @@
 //! # Measured (tests/steer.rs, tests/pusher_steerer.rs; 20 seeds each unless said)
 //!
 //! - 90° arc, 2.5 m radius, Pusher placed 50-120 mm off the middle: 20/20 end with the box's
-//!   faces within 10° of perpendicular to the path (0.1°-6.1°); placed on the wrong side, the
-//!   Pusher first turns the box the wrong way by up to 8.8° and recovers (Figure 11).
+//!   faces within 10° of perpendicular to the path (0.2°-6.5°); placed on the wrong side, the
+//!   Pusher first turns the box the wrong way by up to 7.2° and recovers (Figure 11).
+//! - The same arc with the Pusher 120-200 mm off the middle: 19/20 (with the Steerer's brake at
+//!   40 N instead of 50 N, 9/20: see [`steer`](mod@crate::steer) for the moment balance).
 //! - 15.24 m curving path (10 seeds): 10/10; ground-truth cross-track of the box centre max
-//!   515 mm, RMS 123 mm, almost all of it the Steerer's dead-reckoning drift.
+//!   515 mm, RMS 119 mm, almost all of it the Steerer's dead-reckoning drift.
 //! - Three more boxes (10-25 kg, 600-1200 mm faces, centre of friction off by up to 150 mm), the
 //!   same code and settings: 60/60.
-//! - Back-and-fill by role trading, 2 m forward then 2 m back, the box turning 82°-86°: 20/20,
-//!   each robot trading exactly once.
+//! - Back-and-fill by role trading, 2 m forward then 2 m back: 20/20, each robot trading exactly
+//!   once.
 //!
-//! Limits found: with the Pusher 120-200 mm off the middle, 10/20 (the box spins away from the
-//! Steerer); the Pusher must push the floor friction plus the Steerer's 40 N brake within its
-//! own force limit (a 25 kg box on μ_s = 0.5, 123 N: 5/20); a free-rolling Steerer
-//! (`Compliance::Free`) does not steer at all (0/20).
+//! Limits found: the Pusher must push the floor friction plus the Steerer's 50 N brake within
+//! its own force limit (180 N on TOMMY); with the brake at 60 N, 20/20 far placements succeed
+//! but back-and-fill fails in 9/20 (the new Pusher stalls for good early in leg 1); a
+//! free-rolling Steerer (`Compliance::Free`) does not steer at all (0/20).
 
 use core::convert::Infallible;
 
@@ -264,6 +270,8 @@ async fn push_stint<B: Bus>(
 ) -> Result<Stint, MotionError<B::Error>> {
     align(r, &p.pusher.align, rng).await?;
     let begun = r.odometry().map_err(MotionError::Bus)?;
+    // Where the last unanswered yield was, in the last leg.
+    let mut unanswered: Option<Pose> = None;
     let pushing = async {
         loop {
             let pushed = prim_push(r, &p.pusher.push, |_: &MotionStatus| false).await?;
@@ -288,11 +296,17 @@ async fn push_stint<B: Bus>(
             if answered {
                 return Ok::<_, MotionError<B::Error>>(Stint::Traded);
             }
-            if last {
+            // In the last leg, an unanswered yield is the end only if the push before it did not
+            // move the object (the Steerer holds it, braked at the end of its path); a push that
+            // moved it first stalled on something else (the Steerer's wheels turning across the
+            // face at the start of a leg), and is made again.
+            let held = unanswered.is_some_and(|at| moved(at, here) < p.trade_push);
+            if last && held {
                 // Hold the object where the plan left it.
                 hold(r, r.get_default(mobot_core::DefaultKey::Torque)).await?;
                 return Ok(Stint::Over);
             }
+            unanswered = Some(here);
         }
     };
     let out = match race(pushing, track_face(r, &p.pusher.align)).await {
