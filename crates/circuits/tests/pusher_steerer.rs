@@ -15,7 +15,8 @@
 //!   once, not asserted: the wide box on μ_s = 0.5 (123 N of friction) succeeds in only 5/20, and
 //!   the deep box with a 1 m instead of 1.5 m straight after the arc in 14/20 (it has not
 //!   finished turning when the Steerer's path ends). The Pusher must push the floor friction plus
-//!   the Steerer's 40 N brake within its own 180 N limit; past that it stalls.
+//!   the Steerer's brake (40 N then; 50 N now) within its own 180 N limit; past that it stalls.
+//!   With the 50 N brake: small, wide and deep boxes 20/20 each.
 //! - **Back-and-fill** (`back_and_fill_by_role_trading`): a two-leg plan. Leg 0, steered by
 //!   the front robot A: forward, a left arc of 2 m radius through 45°. Leg 1, steered by the rear
 //!   robot B: backward (the system reverses), travel turning left through 45° more, so the box

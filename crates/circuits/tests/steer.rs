@@ -9,13 +9,19 @@
 //!   the trailing face (left on even seeds, right on odd ones) with ±1° of heading: when it is on
 //!   the left, its push first turns the box the wrong way (clockwise), as in Figure 11 (b)-(c).
 //!   Success: the Steerer reaches the path's end within 150 s and the box's faces end within 10°
-//!   of perpendicular to the path (box heading within 10° of 90°). Measured: 20/20 succeed; all
-//!   10 left placements first turn the box the wrong way, by 1.7°-8.8°, and recover; face errors
-//!   at the end 0.1°-6.1°; ~65 s each. By its own odometry the Steerer is never more than pure
-//!   pursuit's L²/2R = 32 mm off the path (asserted); by ground truth up to 204 mm (its
-//!   dead-reckoning drifts), the box centre up to 361 mm (it trails the Steerer on the inside of
-//!   the curve). Not asserted, measured once: with offsets of 120-200 mm only 10/20 succeed (the
-//!   box spins away from the Steerer).
+//!   of perpendicular to the path (box heading within 10° of 90°). Measured (50 N brake): 20/20
+//!   succeed; all 10 left placements first turn the box the wrong way, by 1.1°-7.2°, and
+//!   recover; face errors at the end 0.2°-6.5°; ~65 s each. By its own odometry the Steerer is
+//!   never more than pure pursuit's L²/2R = 32 mm off the path (asserted); by ground truth up to
+//!   221 mm (its dead-reckoning drifts), the box centre up to 314 mm (it trails the Steerer on
+//!   the inside of the curve).
+//! - **Far placement** (`ninety_degree_arc_recovers_from_a_far_placement`): the same arc with
+//!   the Pusher 120-200 mm off the middle of the 800 mm face. The box turns the wrong way first
+//!   and the Steerer rolls along the leading face toward the path's side, which turns the box
+//!   back; it fails when the Steerer rolls off the end of the face first (see the `steer` module
+//!   docs: the moment balance sets how far off the Pusher may be for a given brake). Measured:
+//!   19/20 with the 50 N brake (the failure: the Pusher 189 mm off), 9/20 with 40 N, 20/20 with
+//!   60 N (which the back-and-fill cannot afford). Asserted: at least 18/20.
 //! - **Free compliance** (`a_free_rolling_steerer_does_not_steer`): the same arc with the
 //!   translation axis left `Drive::Compliant` (no resistance at all) and the Pusher centred: the
 //!   Steerer follows its path, but a robot that resists nothing along its heading can push the
@@ -25,9 +31,9 @@
 //! - **15.24 m (50 ft) path** (`fifty_foot_curving_path`, 10 seeds, see [`SEEDS_50_FT`]): left 60°
 //!   (R 3 m), right 90° (R 2.5 m), left 60° (R 3 m) with straights between, Pusher within ±50 mm
 //!   of the middle. Cross-track error of the Steerer's and the box's centres, ground truth,
-//!   sampled every 0.25 s. Measured: 10/10 reach the end with face errors 0.2°-3.3° in 187-189 s;
-//!   Steerer: max 561 mm (worst run), RMS 109 mm (mean over runs), 32 mm by its own odometry;
-//!   box centre: max 515 mm, RMS 123 mm. The error is the Steerer's dead reckoning (0.5°/√m of
+//!   sampled every 0.25 s. Measured: 10/10 reach the end in 187-189 s; Steerer: max 536 mm
+//!   (worst run), RMS 111 mm (mean over runs), 32 mm by its own odometry; box centre: max
+//!   515 mm, RMS 119 mm. The error is the Steerer's dead reckoning (0.5°/√m of
 //!   heading drift): it follows the path it believes it is on to within pure pursuit's 32 mm.
 
 mod common;
@@ -43,6 +49,7 @@ use mobot_circuits::{
 use mobot_core::testing::run_until_ready;
 use mobot_core::units::Seconds;
 use mobot_core::{ArgError, MotionError};
+use mobot_sim::Pose;
 use pusher_steerer_scene::*;
 
 type Never = core::convert::Infallible;
@@ -70,6 +77,10 @@ struct Run {
     believed_ct: f64,
     /// Simulated seconds.
     time: f64,
+    /// Largest |sideways position| of the Steerer's and the Pusher's centres on their faces,
+    /// box frame, mm (half the face is 400 mm on the standard box).
+    front_slide: f64,
+    rear_slide: f64,
 }
 
 impl Run {
@@ -116,7 +127,32 @@ fn run_path(
     let tr = trace(&mut s, 0.25, limit, |_, _| done.get().is_some());
     let last = tr.last().unwrap();
     let end = path.locate(mm(last.boxed));
+    // For diagnosis: MOBOT_STEER_TRACE=1 prints every run every 2 s.
+    if std::env::var_os("MOBOT_STEER_TRACE").is_some() {
+        for x in tr.iter().step_by(8) {
+            println!(
+                "trace seed {seed:2} t {:5.1}: box ({:5.0}, {:5.0}) {:6.1}°, steerer on face {:+4.0} mm \
+                 heading {:6.1}°, pusher on face {:+4.0} mm gap {:4.0} mm heading {:6.1}°",
+                x.t,
+                x.boxed.x * 1000.0,
+                x.boxed.y * 1000.0,
+                x.boxed.theta.to_degrees(),
+                box_frame(x.boxed, x.front)[1],
+                x.front.theta.to_degrees(),
+                box_frame(x.boxed, x.rear)[1],
+                -box_frame(x.boxed, x.rear)[0] - (b.depth / 2.0 + R) * 1000.0,
+                x.rear.theta.to_degrees(),
+            );
+        }
+    }
+    let slide = |f: fn(&Sample) -> Pose| {
+        tr.iter()
+            .map(|x| box_frame(x.boxed, f(x))[1].abs())
+            .fold(0.0, f64::max)
+    };
     Run {
+        front_slide: slide(|x| x.front),
+        rear_slide: slide(|x| x.rear),
         seed,
         offset: offset * 1000.0,
         finished: done.get().is_some(),
@@ -132,6 +168,13 @@ fn run_path(
         box_ct: cross_track(&path, tr.iter().map(|x| mm(x.boxed))),
         time: last.t,
     }
+}
+
+/// `p` in the frame of the box at `b` (x along its travel, y to its left), mm.
+fn box_frame(b: Pose, p: Pose) -> [f64; 2] {
+    let (dx, dy) = (p.x - b.x, p.y - b.y);
+    let (s, c) = b.theta.sin_cos();
+    [(dx * c + dy * s) * 1000.0, (-dx * s + dy * c) * 1000.0]
 }
 
 /// The 90° arc for a front robot starting at `x0` mm on the x axis, heading +x.
@@ -157,7 +200,8 @@ fn print(name: &str, r: &Run, ok: bool) {
     println!(
         "{name} seed {:2}: offset {:+5.0} mm -> {} in {:5.1} s, box heading {:6.1}° (path {:5.1}°, \
          face error {:4.1}°), wrong-way turn {:4.1}°, cross-track steerer max {:5.0} rms {:4.0} mm \
-         (odometry: max {:4.0}), box max {:5.0} rms {:4.0} mm{}",
+         (odometry: max {:4.0}), box max {:5.0} rms {:4.0} mm; slides on the faces: steerer \
+         {:3.0} mm, pusher {:3.0} mm{}",
         r.seed,
         r.offset,
         if r.finished { "end" } else { "no end" },
@@ -171,6 +215,8 @@ fn print(name: &str, r: &Run, ok: bool) {
         r.believed_ct,
         r.box_ct.0,
         r.box_ct.1,
+        r.front_slide,
+        r.rear_slide,
         if ok { "" } else { "  FAIL" }
     );
 }
@@ -235,6 +281,45 @@ fn ninety_degree_arc_recovers_from_a_poor_placement() {
         "only {wrong}/{} turned the wrong way",
         left.len()
     );
+}
+
+/// A far placement: 120-200 mm off the middle (of a 400 mm half face), left on even seeds.
+fn far_offset(seed: u64) -> f64 {
+    let mag = Rng::new(seed ^ 0xFA_1611).uniform(0.12, 0.2) as f64;
+    if seed % 2 == 0 { mag } else { -mag }
+}
+
+#[test]
+fn ninety_degree_arc_recovers_from_a_far_placement() {
+    let runs = in_parallel(SEEDS, |seed| {
+        let b = BoxSpec::STANDARD;
+        let brake = SteerParams::default().compliance;
+        run_path(
+            seed,
+            b,
+            far_offset(seed),
+            brake,
+            arc_path(front_x(b)),
+            150.0,
+        )
+    });
+    let ok = |r: &Run| r.finished && r.face_error() <= 10.0;
+    for r in &runs {
+        print("far", r, ok(r));
+    }
+    let n_ok = runs.iter().filter(|r| ok(r)).count();
+    println!(
+        "90° arc, Pusher 120-200 mm off the middle: {n_ok}/{} succeed",
+        runs.len()
+    );
+    common::experiment(
+        "Pusher/Steerer, 90° arc, Pusher 120-200 mm off the middle",
+        runs.len(),
+        n_ok,
+        "faces within 10° of perpendicular to the path at its end",
+        "section 5.3, Figure 11: the pair recovers from a poor initial placement",
+    );
+    assert!(n_ok + 2 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
 }
 
 #[test]
