@@ -39,9 +39,9 @@
 //!   pushes again. In the plan's last leg, two unanswered yields with less than `trade_push` mm
 //!   of pushing between them mean the Steerer has braked at the end of the plan (the object is
 //!   held fast), and the Pusher's program ends. One is not enough: a push that moved the object
-//!   and then stalled may have met the Steerer's wheels turned across the face at the start of
-//!   its leg (against the Steerer's brake such a push can exceed the Pusher's force limit), and
-//!   pushed again it goes on.
+//!   and then stalled stalled on something else, and is made again (a stall against the
+//!   Steerer's brake plus the floor friction, near the Pusher's force limit). In the tests this
+//!   costs one more yield at the end of the plan; it has not been seen to rescue a run.
 //! - The one asymmetry that keeps the two from yielding to each other: a Pusher yields only
 //!   after it has pushed [`trade_min_travel`](PusherSteererParams::trade_min_travel) mm in its
 //!   current stint. A robot that has just become the Pusher and meets its partner still pushing
@@ -298,8 +298,7 @@ async fn push_stint<B: Bus>(
             }
             // In the last leg, an unanswered yield is the end only if the push before it did not
             // move the object (the Steerer holds it, braked at the end of its path); a push that
-            // moved it first stalled on something else (the Steerer's wheels turning across the
-            // face at the start of a leg), and is made again.
+            // moved it first stalled on something else, and is made again.
             let held = unanswered.is_some_and(|at| moved(at, here) < p.trade_push);
             if last && held {
                 // Hold the object where the plan left it.
