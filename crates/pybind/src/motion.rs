@@ -35,19 +35,36 @@ pub(crate) struct MotionWait {
     pub(crate) req: MotionReq,
 }
 
+/// The numeric keywords of one call, as given: `by`, `vel`, `accel`, `dir`, `torque`,
+/// `compliant`.
+pub(crate) type Keywords = (
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+);
+
 /// Checks the keywords of one `translate`/`rotate` call (before anything moves).
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn motion_args(
     py: Python<'_>,
     kind: MotionKind,
-    by: Option<f64>,
-    vel: Option<f64>,
-    accel: Option<f64>,
-    dir: Option<f64>,
-    torque: Option<f64>,
+    (by, vel, accel, dir, torque, compliant): Keywords,
     on_exit: Option<&str>,
 ) -> PyResult<MotionArgs> {
     let mut a = MotionArgs::new(kind);
+    if let Some(v) = compliant {
+        check_finite(py, "compliant", v)?;
+        if v < 0.0 {
+            return Err(invalid(
+                py,
+                "compliant",
+                format!("must be zero or more, got {v}"),
+            ));
+        }
+        a.compliant = Some(v as f32);
+    }
     if let Some(v) = by {
         a.by = Some(check_finite(py, "by", v)? as f32);
     }

@@ -82,8 +82,11 @@ impl Robot {
 
     /// `(translate ...)` (Figures 13-14): distances in mm, speeds in mm/s. Returns `until`'s
     /// value if it stopped the motion, `True` if `by` completed, `"impediment"` if an
-    /// impediment occurred while tolerated, or the impediment handler's value.
-    #[pyo3(signature = (*, by = None, vel = None, accel = None, dir = None, torque = None, until = None, on_exit = None))]
+    /// impediment occurred while tolerated, or the impediment handler's value. `compliant=level`
+    /// leaves the axis compliant instead of driving it (section 5.3, property 5): it holds still
+    /// but yields to any push above `level` (torque units), or is free at 0; with `by` the motion
+    /// ends once pushed that far. The axis's torque limit is put back when the motion ends.
+    #[pyo3(signature = (*, by = None, vel = None, accel = None, dir = None, torque = None, until = None, on_exit = None, compliant = None))]
     #[allow(clippy::too_many_arguments)]
     fn translate(
         &self,
@@ -95,13 +98,15 @@ impl Robot {
         torque: Option<f64>,
         until: Option<Py<PyAny>>,
         on_exit: Option<&str>,
+        compliant: Option<f64>,
     ) -> PyResult<Py<PyAny>> {
-        self.motion_call(py, MotionKind::Translate, by, vel, accel, dir, torque, until, on_exit)
+        let kw = (by, vel, accel, dir, torque, compliant);
+        self.motion_call(py, MotionKind::Translate, kw, until, on_exit)
     }
 
     /// `(rotate ...)`: as `translate`, with `by` in degrees and `vel` in degrees/s
     /// (counter-clockwise positive).
-    #[pyo3(signature = (*, by = None, vel = None, accel = None, dir = None, torque = None, until = None, on_exit = None))]
+    #[pyo3(signature = (*, by = None, vel = None, accel = None, dir = None, torque = None, until = None, on_exit = None, compliant = None))]
     #[allow(clippy::too_many_arguments)]
     fn rotate(
         &self,
@@ -113,8 +118,10 @@ impl Robot {
         torque: Option<f64>,
         until: Option<Py<PyAny>>,
         on_exit: Option<&str>,
+        compliant: Option<f64>,
     ) -> PyResult<Py<PyAny>> {
-        self.motion_call(py, MotionKind::Rotate, by, vel, accel, dir, torque, until, on_exit)
+        let kw = (by, vel, accel, dir, torque, compliant);
+        self.motion_call(py, MotionKind::Rotate, kw, until, on_exit)
     }
 
     /// `(set-default! key value)`; keys: vel accel dir torque rotate_vel rotate_accel
@@ -456,20 +463,15 @@ impl Robot {
 }
 
 impl Robot {
-    #[allow(clippy::too_many_arguments)]
     fn motion_call(
         &self,
         py: Python<'_>,
         kind: MotionKind,
-        by: Option<f64>,
-        vel: Option<f64>,
-        accel: Option<f64>,
-        dir: Option<f64>,
-        torque: Option<f64>,
+        keywords: motion::Keywords,
         until: Option<Py<PyAny>>,
         on_exit: Option<&str>,
     ) -> PyResult<Py<PyAny>> {
-        let args = motion::motion_args(py, kind, by, vel, accel, dir, torque, on_exit)?;
+        let args = motion::motion_args(py, kind, keywords, on_exit)?;
         if let Some(u) = &until {
             if !u.bind(py).is_callable() {
                 return Err(invalid(py, "until", "must be a callable until(status) or None"));

@@ -180,3 +180,14 @@ def test_a_motion_inside_a_predicate_is_an_error() -> None:
     w, r = world()
     with pytest.raises(mobot.MobotError, match="predicate"):
         w.run({"lily": lambda r: r.translate(until=lambda s: r.translate(by=1))})
+
+
+def test_a_bad_compliance_level_is_an_error_naming_it() -> None:
+    w = mobot.World(seed=0)
+    r = w.add_robot("lily", model="lily")
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="compliant"):
+            r.translate(compliant=bad)
+        with pytest.raises(ValueError, match="compliant"):
+            r.rotate(compliant=bad)
+    assert r.pose == pytest.approx((0.0, 0.0, 0.0))

@@ -260,3 +260,30 @@ def test_record_writes_an_mcap_file(tmp_path: pathlib.Path) -> None:
     assert n > 10 and topics
     with pytest.raises(ValueError, match="record"):
         w.run({}, record=tmp_path / "no-such-dir" / "x.mcap")
+
+
+def test_a_compliant_translation_moves_only_as_it_is_pushed() -> None:
+    # Section 5.3, property 5: tommy leaves its translation free; lily drives into its back.
+    w = mobot.World(seed=0)
+    lily = w.add_robot("lily", model="lily")
+    tommy = w.add_robot("tommy", model="tommy", x=400)
+    got = {}
+
+    def pushed(r: mobot.Robot) -> None:
+        got["tommy"] = r.translate(compliant=0, by=150)
+
+    def pusher(r: mobot.Robot) -> None:
+        r.translate(by=500, torque=100)
+
+    x0 = tommy.pose[0]
+    res = w.run({"lily": pusher, "tommy": pushed}, until=lambda _w: "tommy" in got, timeout=20)
+    assert got["tommy"] is True  # its `by` was covered by being pushed, not by driving
+    assert tommy.pose[0] >= x0 + 140
+    assert res.time > 0
+
+
+def test_a_compliant_robot_left_alone_does_not_move() -> None:
+    w, lily, _ = two_robots()
+    x0 = lily.pose[0]
+    assert lily.translate(compliant=40, vel=500, until=lambda s: s.time > 0.5) is True
+    assert lily.pose[0] == pytest.approx(x0, abs=1.0)

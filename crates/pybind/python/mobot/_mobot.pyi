@@ -58,6 +58,7 @@ class Robot:
         torque: float | None = None,
         until: Callable[[Status], Any] | None = None,
         on_exit: Literal["stop", "continue"] | None = None,
+        compliant: float | None = None,
     ) -> Any: ...
     def rotate(
         self,
@@ -69,6 +70,7 @@ class Robot:
         torque: float | None = None,
         until: Callable[[Status], Any] | None = None,
         on_exit: Literal["stop", "continue"] | None = None,
+        compliant: float | None = None,
     ) -> Any: ...
     def set_default(self, key: str, value: float) -> None: ...
     def get_default(self, key: str) -> float: ...
