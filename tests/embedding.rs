@@ -164,3 +164,17 @@ fn the_base_refuses_what_it_cannot_do_and_the_error_says_which_kind() {
         assert_eq!(err.kind(), ErrorKind::InvalidArgument);
     });
 }
+
+#[test]
+fn a_compliant_rotation_is_refused_through_the_motion_keyword() {
+    let (robot, base) = run::connect([0.0, 0.0, 0.0], OBSTACLE).unwrap();
+    let out = run::drive(&base, robot.rotate().compliant(0.0), 1.0);
+    match out {
+        Some(Err(mobot_core::MotionError::Bus(e))) => assert_eq!(e.kind(), ErrorKind::NotSupported),
+        other => panic!("expected NotSupported, got {other:?}"),
+    }
+    assert!(!robot.is_busy(Axis::Rotation), "the axis is free again");
+    // A free translation the base can do: it ends once pushed (here: by nothing, so never).
+    let out = run::drive(&base, robot.translate().compliant(0.0).by(10.0), 0.5);
+    assert!(out.is_none(), "{out:?}");
+}
