@@ -200,6 +200,16 @@ pub fn world_with_object(
     (run, object)
 }
 
+/// [`world_with_object`] for a box of `size` = [width, depth] (metres) centred on the origin,
+/// square to the axes: the scene of most spaces.
+pub fn world_with_box(seed: u64, size: [f64; 2], surface: &Surface) -> (Runner, BodyId) {
+    let shape = Shape::Box {
+        width: size[0],
+        depth: size[1],
+    };
+    world_with_object(seed, shape, surface, Pose::default())
+}
+
 /// Adds a robot of `model` named `name` at `pose` (world frame).
 pub fn add_robot(run: &mut Runner, name: &str, model: Model, pose: Pose) -> RobotId {
     run.add_robot(name, &model.spec(), pose)

@@ -33,7 +33,7 @@
 //! any --samples 150`): 140/150 = 0.93 [0.88, 0.96]; TOMMY 49/50, LILY 47/50, CAMEL 44/50.
 
 use mobot_circuits::{AlignParams, Aligned, Rng, align};
-use mobot_sim::{Pose, Shape};
+use mobot_sim::Pose;
 
 use crate::model::Model;
 use crate::scene::{self, Surface};
@@ -93,15 +93,7 @@ impl Config {
 
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, BOX, &self.surface);
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
         let seed = self.seed;
         let outcome = scene::spawn_keeping(&mut run, robot, move |r| async move {

@@ -35,7 +35,7 @@
 //! every time in this sample.
 
 use mobot_circuits::{GrazeParams, Grazed, Slide, graze};
-use mobot_sim::{Pose, Shape};
+use mobot_sim::Pose;
 
 use crate::model::Model;
 use crate::scene::{self, Contact, Surface};
@@ -135,15 +135,7 @@ impl Config {
 
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, BOX, &self.surface);
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
         if let Some(c) = self.other {
             scene::add_at_contact(&mut run, "other", BOX, self.model, c);

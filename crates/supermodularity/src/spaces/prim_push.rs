@@ -36,7 +36,7 @@
 
 use mobot_circuits::{PushParams, prim_push};
 use mobot_core::Outcome;
-use mobot_sim::{Pose, Shape};
+use mobot_sim::Pose;
 
 use crate::model::Model;
 use crate::scene::{self, Surface};
@@ -102,15 +102,7 @@ impl Config {
 
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, BOX, &self.surface);
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
         let travel = (self.place.gap * 1000.0 + PUSH_MM) as f32;
         let push = move |r: std::rc::Rc<mobot_core::Robot<mobot_sim::SimBus>>| async move {

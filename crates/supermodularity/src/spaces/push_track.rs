@@ -35,7 +35,6 @@
 //! mobot-circuits' `tests/portability.rs`).
 
 use mobot_circuits::{PushTrackParams, Rng, push_track};
-use mobot_sim::{Pose, Shape};
 
 use crate::model::Model;
 use crate::scene;
@@ -74,15 +73,7 @@ impl Config {
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
         let c = &self.0;
-        let (mut run, object) = scene::world_with_object(
-            c.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &c.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(c.seed, BOX, &c.surface);
         let robot = scene::add_robot(&mut run, "robot", c.model, c.start());
         let seed = c.seed;
         let end = scene::spawn_keeping(&mut run, robot, move |r| async move {

@@ -40,7 +40,7 @@
 use mobot_circuits::{Path, PusherParams, SteerParams, pusher, steerer};
 use mobot_core::bus::Pose as CorePose;
 use mobot_core::units::{Degrees, Millimetres};
-use mobot_sim::{Pose, Shape};
+use mobot_sim::Pose;
 
 use crate::model::Model;
 use crate::scene::{self, Surface, wrap};
@@ -169,15 +169,7 @@ impl Pair {
 
     /// Runs the pair.
     pub fn run(&self) -> Ran {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: self.size[0],
-                depth: self.size[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, self.size, &self.surface);
         let front = Pose {
             x: self.size[0] / 2.0 + self.model.reach_toward(0.0) + 0.0005,
             y: self.steerer_y,

@@ -34,7 +34,7 @@
 //! reacquired the next face every time. Successes touch the next face 13-103 mm from the corner.
 
 use mobot_circuits::{Slide, SpinParams, spin};
-use mobot_sim::{Pose, Shape};
+use mobot_sim::Pose;
 
 use crate::model::Model;
 use crate::scene::{self, Contact, Surface};
@@ -144,15 +144,7 @@ impl Config {
 
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, BOX, &self.surface);
         let robot = scene::add_robot(&mut run, "robot", self.model, self.start());
         if let Some(c) = self.other {
             scene::add_at_contact(&mut run, "other", BOX, self.model, c);

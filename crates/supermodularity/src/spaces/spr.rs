@@ -27,7 +27,6 @@
 //! makes a stalled push again), which makes a sample dear (0.6 CPU-s on average).
 
 use mobot_circuits::{AlignParams, PushParams, spr};
-use mobot_sim::{Pose, Shape};
 
 use crate::model::Model;
 use crate::scene;
@@ -67,15 +66,7 @@ impl Config {
     /// Runs the sample and judges it.
     pub fn run(&self) -> Trial {
         let c = &self.0;
-        let (mut run, object) = scene::world_with_object(
-            c.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &c.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(c.seed, BOX, &c.surface);
         let robot = scene::add_robot(&mut run, "robot", c.model, c.start());
         let travel = (c.place.gap * 1000.0 + PUSH_MM) as f32;
         let push = move |r: std::rc::Rc<mobot_core::Robot<mobot_sim::SimBus>>| async move {

@@ -45,7 +45,6 @@ use std::rc::Rc;
 use mobot_circuits::{
     PushParams, Shift, TwoMCommunicatingParams, TwoMThetaParams, two_m_communicating, two_m_theta,
 };
-use mobot_sim::{Pose, Shape};
 
 use crate::model::Model;
 use crate::resources::MemoryLink;
@@ -143,15 +142,7 @@ impl Config {
 
     /// Runs the sample with `team` coordinating and judges it.
     pub fn run(&self, team: Team) -> Trial {
-        let (mut run, object) = scene::world_with_object(
-            self.seed,
-            Shape::Box {
-                width: BOX[0],
-                depth: BOX[1],
-            },
-            &self.surface,
-            Pose::default(),
-        );
+        let (mut run, object) = scene::world_with_box(self.seed, BOX, &self.surface);
         let face = scene::faces(BOX)[FACE];
         let mut add = |name, (along, approach, gap): (f64, f64, f64)| {
             let standoff = self.model.reach_toward(approach) + gap;
