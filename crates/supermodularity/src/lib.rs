@@ -51,8 +51,9 @@
 //! **Pusher/Steerer 4/8**; 2Mθ and the communicating 2M were not measured on CAMEL.
 //!
 //! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
-//! are 0.40 [0.33, 0.48], 0.71 [0.63, 0.77], 0.93 [0.88, 0.96] and 0.85 [0.74, 0.92]: CAMEL
-//! brings ASYNC-ONLINE down to 11/20, and its interval then overlaps push-track's. The order is
+//! are 0.40 [0.33, 0.48], 0.73 [0.66, 0.80], 0.93 [0.88, 0.96] and 0.87 [0.76, 0.93] (push-track
+//! and ASYNC-ONLINE remeasured after push-track's blade transformation): CAMEL brings
+//! ASYNC-ONLINE down to 14/20, and its interval then overlaps push-track's. The order is
 //! the report's on its ring robots, not across the TOMMY → CAMEL relocation.
 
 pub mod graph_svg;

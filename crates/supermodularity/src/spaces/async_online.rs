@@ -32,10 +32,11 @@
 //! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**, with 45° reached in 10-30 simulated
 //! seconds in the samples printed while developing.
 //!
-//! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60`, 51/60 =
-//! 0.85 [0.74, 0.92]: TOMMY 20/20, LILY 20/20, **CAMEL 11/20** (several turned the couch the
-//! wrong way). CAMEL has no sonar, which the protocol's search after a missed spin uses, and
-//! push-track, which the protocol is made of, is not ported to its blade. Across all three models
+//! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60` (16:57 UTC,
+//! with the exact floor stick, the repeated graze and push-track's blade turn), 52/60 = 0.87
+//! [0.76, 0.93]: TOMMY 18/20, LILY 20/20, **CAMEL 14/20** (13:29 UTC, before those three: TOMMY
+//! 20/20, LILY 20/20, CAMEL 11/20). CAMEL has no sonar, which the protocol's search after a
+//! missed spin uses, and its spins land the blade's end on corners. Across all three models
 //! ASYNC-ONLINE's interval overlaps push-track's, so Figure 10's order holds for the ring robots
 //! the report ran it on, not across the TOMMY → CAMEL relocation.
 

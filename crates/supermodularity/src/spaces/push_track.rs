@@ -30,9 +30,9 @@
 //! so the robot stops sliding (the instability mobot-circuits' ASYNC-ONLINE docs describe, and
 //! the case section 5.2.1's extra sensor is for); 9 ended in an impediment, mostly with a second
 //! robot pushing on another face; 3 turned the box clockwise by less than 5°. "Often
-//! supermodular". With CAMEL too (`--model any --samples 150`): 106/150 = 0.71 [0.63, 0.77];
-//! TOMMY 38/50, LILY 39/50, CAMEL 29/50 (push-track is not ported to the blade: see
-//! mobot-circuits' `tests/portability.rs`).
+//! supermodular". With CAMEL too (`--model any --samples 150`, 16:55 UTC, after push-track was
+//! transformed for the blade): 110/150 = 0.73 [0.66, 0.80]; TOMMY 38/50, LILY 39/50, CAMEL
+//! 33/50 (before the transformation CAMEL 29/50; see mobot-circuits' `tests/portability.rs`).
 
 use mobot_circuits::{PushTrackParams, Rng, push_track};
 
