@@ -16,8 +16,9 @@
 //!   measured before mobot-sim's tread scrub held its heading against contact torques); with
 //!   the turn made off the face but at the ring's 35°, 18/20; at 39.9° but turning in place,
 //!   8/20.
-//! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s (`measure_async_online_on_two_camels`,
-//!   ignored: about 3 minutes): two TOMMYs 10/10 turned it clockwise, mean 509° (1.70°/s), 2-5
+//! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s
+//!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute; asserts at
+//!   least 9/10 clockwise on each model): two TOMMYs 10/10 turned it clockwise, mean 509° (1.70°/s), 2-5
 //!   spins per run finding nothing. Two CAMELs, with `push_track_sensing` (in
 //!   `protocols/async_online.rs`) making the blade's transformed turn (`turn_to_push`, from
 //!   `pushing_angle`): 10/10 clockwise, mean 98° (0.33°/s), one run 479°, 0-14 spins finding
@@ -27,8 +28,7 @@
 //!   by sonar, which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its
 //!   heading.
 //!
-//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture` (and
-//! `-- --ignored --nocapture measure_async_online_on_two_camels` for the couch).
+//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
 
 mod common;
 
@@ -305,12 +305,11 @@ fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
     )
 }
 
-/// A measurement, not a check (minutes of simulation; run it by name with `--ignored`):
-/// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene. See the
-/// module docs for what it measured and why CAMEL lags.
+/// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene: the same
+/// protocol turns the couch clockwise on both models in at least 9 of 10 runs (CAMEL far more
+/// slowly; see the module docs for why).
 #[test]
-#[ignore]
-fn measure_async_online_on_two_camels() {
+fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
     let limit = 300.0;
     for spec in [RobotSpec::tommy(), RobotSpec::camel()] {
         let runs: Vec<_> = std::thread::scope(|s| {
@@ -343,6 +342,18 @@ fn measure_async_online_on_two_camels() {
             spec.model,
             runs.len(),
             mean / limit
+        );
+        common::experiment(
+            &format!("portability: ASYNC-ONLINE on two {}s, 300 s", spec.model),
+            runs.len(),
+            clockwise,
+            &format!("turned the couch clockwise; mean {mean:.0}° ({:.2}°/s)", mean / limit),
+            "section 7: the same protocol on every robot (CAMEL's push-track transformed for its blade)",
+        );
+        assert!(
+            clockwise >= 9,
+            "ASYNC-ONLINE on two {}s turned the couch clockwise in only {clockwise}/10 runs",
+            spec.model
         );
     }
 }
