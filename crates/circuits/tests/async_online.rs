@@ -28,10 +28,13 @@
 //! The rate test also prints [`Traffic`]: every robot classified at every control tick
 //! (touching another robot, drive saturated, pushing the goal's way, pushing against it, free)
 //! and the couch's turn booked under the number of robots pushing the goal's way at the time.
-//! The ignored `traffic_by_robot_count` prints the same for 1-4 robots by hand, optionally with
-//! robot 0 halted and every step traced (`ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 ASYNC_ROBOTS=4
-//! [ASYNC_HALT=60] [ASYNC_TRACE=1] cargo test -p mobot-circuits --test async_online --
-//! --ignored traffic --nocapture`). Seeds 0-9, 300 s, 1, 2, 3, 4 robots:
+//! `traffic_by_robot_count` checks that accounting (one seed, 60 s, 1-4 robots) and, given more
+//! seeds, prints the same for 1-4 robots, optionally with robot 0 halted and every step traced
+//! (`ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 ASYNC_ROBOTS=4 [ASYNC_HALT=60] [ASYNC_TRACE=1] cargo
+//! test -p mobot-circuits --test async_online traffic -- --nocapture`). Seeds 0-9, 300 s, 1, 2,
+//! 3, 4 robots (a tick counts as a push when the forward drive exceeds 10 N with a bumper
+//! closed; align's turns in contact also move the couch, so with one robot about 16 % of the
+//! turn is booked with nobody pushing):
 //!
 //! - **simultaneous pushes do add up.** While one robot pushes the goal's way the couch turns at
 //!   2.3-2.6°/s in the 2-4 robot runs (3.0°/s alone), while two do at 3.7-3.8°/s, while three
@@ -431,16 +434,19 @@ fn reorient(
     }
 }
 
-/// Diagnosis, not an experiment (run by hand: `ASYNC_SEEDS=0..3 ASYNC_LIMIT=120 cargo test -p
-/// mobot-circuits --test async_online -- --ignored traffic --nocapture`): where the robots' time
-/// goes with 1-4 robots, and how fast the couch turns with k robots pushing it the goal's way.
+/// The traffic accounting the rate test prints books every tick and every degree once: per run,
+/// the robots' classes partition robot time, the ticks binned by pushers are the run's ticks,
+/// and the turn binned by pushers is the couch's turn. By default one seed, 60 s, 1-4 robots
+/// (a few seconds); it is also the diagnosis of where the time goes (by hand, e.g.
+/// `ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test -p mobot-circuits --test async_online traffic
+/// -- --nocapture`; `ASYNC_HALT=60` halts robot 0, `ASYNC_ROBOTS=2` caps the count,
+/// `ASYNC_TRACE=1` traces).
 #[test]
-#[ignore]
 fn traffic_by_robot_count() {
-    let seeds = std::env::var("ASYNC_SEEDS").unwrap_or_else(|_| "0..3".into());
+    let seeds = std::env::var("ASYNC_SEEDS").unwrap_or_else(|_| "0..1".into());
     let (a, b) = seeds.split_once("..").expect("ASYNC_SEEDS as a..b");
     let seeds = a.parse::<u64>().unwrap()..b.parse::<u64>().unwrap();
-    let limit: f64 = std::env::var("ASYNC_LIMIT").map_or(120.0, |s| s.parse().unwrap());
+    let limit: f64 = std::env::var("ASYNC_LIMIT").map_or(60.0, |s| s.parse().unwrap());
     // Optionally halt robot 0 at this time, and count only from then.
     let halt: Option<f64> = std::env::var("ASYNC_HALT").ok().map(|s| s.parse().unwrap());
     let most: usize = std::env::var("ASYNC_ROBOTS").map_or(MAX_ROBOTS, |s| s.parse().unwrap());
@@ -451,7 +457,20 @@ fn traffic_by_robot_count() {
         let mut t = Traffic::default();
         for r in &runs {
             print(r);
-            t.add(&r.traffic);
+            let u = &r.traffic;
+            let ticks: u32 = u.ticks_by_pushers.iter().sum();
+            let classes =
+                u.touching_robot + u.saturated + u.pushing_with + u.pushing_against + u.free;
+            let booked: f64 = u.turn_by_pushers.iter().sum();
+            assert_eq!(u.robot_ticks, ticks * robots as u32, "seed {}: robot ticks", r.seed);
+            assert_eq!(classes, u.robot_ticks, "seed {}: classes partition robot time", r.seed);
+            assert!(
+                (booked - r.turned).abs() < 1e-6 * r.turned.abs().max(1.0),
+                "seed {}: {booked}° booked, {}° turned",
+                r.seed,
+                r.turned
+            );
+            t.add(u);
         }
         println!(
             "{robots} robots: {:.2}°/s over {} seeds × {limit} s",
