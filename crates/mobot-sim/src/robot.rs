@@ -26,8 +26,11 @@
 //! commanded velocity by at most `accel · dt` per step (the trapezoidal profile; a `'by` move
 //! follows the braking curve `√(2·accel·remaining)` of the encoder distance so it stops on
 //! target, the reference being allowed to fall at up to `2·accel` to stay on that curve in the
-//! last steps; `stop` ramps the reference down at `accel`). The servo asks for
-//! the generalised force that would bring the measured velocity to `v_ref` within the step,
+//! last steps; `stop` ramps the reference down at `accel`). A reference that must pass through
+//! zero (a stop, a drive the other way) while something holds the robot back starts its ramp
+//! from the velocity the robot has: the anti-windup of a rate-limited reference, so a robot
+//! stopped against a wall can back off at once. The servo asks for the generalised force
+//! that would bring the measured velocity to `v_ref` within the step,
 //! `F_req = m (v_ref − v)/dt` (or `I (ω_ref − ω)/dt`), and applies it clamped to the torque
 //! limit. It is therefore a very stiff servo that saturates whenever the axis lags its
 //! reference by more than `F_max·dt/m` (12 mm/s for TOMMY at the default torque).
@@ -941,6 +944,18 @@ fn servo(
     let braking = matches!(a.mode, Mode::Distance(_))
         && target.abs() < a.v_ref.abs()
         && target * a.v_ref >= 0.0;
+    // Anti-windup of the rate-limited reference: a reference that must pass through zero (a
+    // stop, or a drive the other way) while something holds the robot back (the servo at its
+    // limit, the robot moving the reference's way but slower) starts its ramp from the velocity
+    // the robot actually has. Without this a robot stopped against a wall would go on pressing
+    // it until the reference had ramped down from the old speed (`speed/accel`, 1.3 s at the
+    // defaults) and a drive back would stall against the wall meanwhile. A robot pushed back
+    // against its reference is overpowered, not held: it keeps resisting. A braking `'by` move
+    // keeps its sign and is left alone: held, it stalls.
+    let held = a.motor.saturated && v * a.v_ref >= 0.0 && v.abs() < a.v_ref.abs();
+    if held && target * a.v_ref <= 0.0 {
+        a.v_ref = v;
+    }
     let max_dv = if braking {
         2.0 * accel * dt
     } else {

@@ -177,6 +177,62 @@ fn driving_into_a_wall_stalls_and_raises_an_impediment() {
     assert!(w.velocity(id).unwrap().vx.abs() < 1e-3);
 }
 
+/// A robot that stops on touching a wall (the program's stop, not the stall detector) ends
+/// pressed against it; a drive back started at once must move it off the wall as from rest,
+/// not first ramp the old forward reference down (`speed/accel`, 1.3 s) while pressing the wall
+/// and stalling. Bound: the time to move 1 mm from rest at `accel`, plus the time the reference
+/// takes to lag the robot by the servo's saturation margin `F_max·dt/m` (the held force to
+/// unwind), plus a control tick, doubled.
+#[test]
+fn a_robot_stopped_against_a_wall_backs_off_at_once() {
+    let mut w = world();
+    let spec = RobotSpec::tommy().noiseless();
+    w.add_wall("wall", &common::wall_across_x(0.5)).unwrap();
+    let (id, mut bus) = w.add_robot("tommy", &spec, Pose::default()).unwrap();
+    let (speed, accel, torque) = (300.0, 225.0, 180.0);
+    bus.write_param(Param::TRANSLATE_SPEED, speed).unwrap();
+    bus.write_param(Param::TRANSLATE_ACCEL, accel).unwrap();
+    bus.write_param(Param::TRANSLATE_TORQUE, torque).unwrap();
+    bus.start(Axis::Translation, Drive::Velocity(Direction::Forward))
+        .unwrap();
+    // Drive until a bumper closes, then stop (as a guarded move does) and let the stop carry
+    // the robot onto the wall.
+    let mut ticks = 0;
+    while bus.read_bumpers().unwrap().is_empty() {
+        w.step_n(STEPS_PER_TICK).unwrap();
+        ticks += 1;
+        assert!(ticks < 1000, "never touched the wall");
+    }
+    bus.stop(Axis::Translation).unwrap();
+    w.run_for(0.2).unwrap();
+    let pressed = w.pose(id).unwrap().x;
+    let gap = 0.45 - spec.chassis.front();
+    assert!(
+        (pressed - gap).abs() < 1e-3,
+        "not against the wall: x {pressed}, wall contact at {gap}"
+    );
+    // Back off at once.
+    bus.start(Axis::Translation, Drive::Velocity(Direction::Reverse))
+        .unwrap();
+    let (d, a) = (1e-3, accel as f64 * 1e-3);
+    let dt = 1.0 / w.config().physics_hz;
+    let margin = torque as f64 * spec.newtons_per_unit * dt / spec.mass;
+    let bound = 2.0 * ((2.0 * d / a).sqrt() + margin / a + 0.01);
+    let mut t = 0.0;
+    while w.pose(id).unwrap().x > pressed - d {
+        w.step_n(STEPS_PER_TICK).unwrap();
+        t += STEPS_PER_TICK as f64 * dt;
+        assert!(t < 3.0, "never backed off the wall");
+    }
+    let s = bus.status(Axis::Translation).unwrap();
+    println!(
+        "backed off 1 mm after {t:.3} s (bound {bound:.3} s; old reference ramp {:.2} s); status {s:?}",
+        speed / accel
+    );
+    assert!(!s.stalled, "the drive back stalled against the wall: {s:?}");
+    assert!(t <= bound, "backed off after {t} s, bound {bound} s");
+}
+
 #[test]
 fn pushing_a_box_moves_it_quasi_statically() {
     let mut w = world();
