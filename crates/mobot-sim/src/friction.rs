@@ -550,7 +550,7 @@ impl FloorFriction {
         // The wrench is homogeneous of degree 0 in v: scale v to order one so the f32 pass below
         // neither underflows nor overflows.
         let scale = v[0].abs().max(v[1].abs()).max(v[2].abs() * self.fast.reach);
-        if !(scale > 0.0) {
+        if scale.is_nan() || scale <= 0.0 {
             return [0.0; 3];
         }
         let (vx, vy, om) = (
@@ -721,7 +721,7 @@ impl FloorFriction {
     /// beyond this inner bound of the limit surface is left to the sweeps.
     fn try_stick(&mut self, v_star: [f64; 3], cap_k: f64) -> bool {
         let fast = &self.fast;
-        if !(fast.spread > 0.0) {
+        if fast.spread.is_nan() || fast.spread <= 0.0 {
             return false;
         }
         let p = [-self.mass * v_star[0], -self.mass * v_star[1]];

@@ -73,10 +73,11 @@ pub(crate) type Op = Box<dyn for<'py> FnOnce(Python<'py>, &WorldCore) -> PyResul
 pub(crate) enum Msg {
     /// Run this call now and answer.
     Op(Op),
-    /// Start this motion; answer when it ends.
-    Motion(MotionReq),
+    /// Start this motion; answer when it ends. (Requests are boxed: each is several times the
+    /// size of the other messages.)
+    Motion(Box<MotionReq>),
     /// Run this circuit; answer when it ends.
-    Circuit(crate::circuits::CircuitReq),
+    Circuit(Box<crate::circuits::CircuitReq>),
     /// Answer after this many simulated seconds.
     Sleep(f64),
     /// The program returned (`None`) or raised.

@@ -37,7 +37,7 @@ impl Robot {
             return motion::run_inline(py, &self.h, req);
         }
         let ctx = self.task(py)?;
-        match rpc(py, &ctx, Msg::Motion(req)) {
+        match rpc(py, &ctx, Msg::Motion(Box::new(req))) {
             Reply::Outcome(r) => r,
             Reply::Cancel => Err(crate::errors::cancelled(py)),
             Reply::Value(Err(e)) => Err(e),
@@ -438,7 +438,7 @@ impl Robot {
             return crate::circuits::run_inline(py, &self.h, req);
         }
         let ctx = self.task(py)?;
-        match rpc(py, &ctx, Msg::Circuit(req)) {
+        match rpc(py, &ctx, Msg::Circuit(Box::new(req))) {
             Reply::Outcome(r) => r,
             Reply::Cancel => Err(crate::errors::cancelled(py)),
             Reply::Value(Err(e)) => Err(e),

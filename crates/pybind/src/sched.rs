@@ -203,7 +203,7 @@ fn resume(py: Python<'_>, w: &WorldCore, h: &Handle, t: usize, reply: Reply) -> 
             }
             Msg::Motion(req) => match motion::start(w, &req) {
                 Ok(run) => {
-                    set_state(w, t, State::Motion(Box::new(MotionWait { run, req })));
+                    set_state(w, t, State::Motion(Box::new(MotionWait { run, req: *req })));
                     return Ok(());
                 }
                 Err(e) => {

@@ -117,7 +117,7 @@ impl Resolved {
     /// limit, so that it yields to a push above that ([`torque_limit`](Self::torque_limit)).
     pub fn drive(&self) -> Drive {
         match (self.compliant, self.by) {
-            (Some(level), _) if level == 0.0 => Drive::Compliant,
+            (Some(0.0), _) => Drive::Compliant,
             (Some(_), _) => Drive::Distance(0.0),
             (None, Some(by)) => Drive::Distance(by * self.dir.sign()),
             (None, None) => Drive::Velocity(self.dir),
