@@ -29,6 +29,9 @@
 //! - [`graze`](mod@graze): `(graze)`, a guarded move near-parallel to and towards the face after
 //!   an impediment, ending on recontact further along or on the sonar corner detector (section
 //!   5.2);
+//! - [`seek`](mod@seek): `(seek)`, finding the object again by sonar after a spin found no
+//!   face: the nearest extended surface, not another robot standing still (section 5.2's
+//!   sonar wall detection);
 //! - [`protocols::async_online`](mod@protocols::async_online): Protocol ASYNC-ONLINE (section
 //!   5.2, Figure 6b): push-track, spin and graze, the same program on any number of robots,
 //!   reorienting the object one way ([`async_online()`]).
@@ -48,6 +51,7 @@ pub mod prim_push;
 pub mod protocols;
 pub mod push_track;
 pub mod rng;
+pub mod seek;
 pub mod spin;
 pub mod spr;
 pub mod steer;
@@ -68,6 +72,7 @@ pub use push_track::{
     PushTrackParams, Slide, Tracked, push_track, pushing_angle, turn_to_push,
 };
 pub use rng::Rng;
+pub use seek::{SeekParams, seek};
 pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};
 pub use steer::{

@@ -272,7 +272,12 @@ fn async_online(f: &mut Fields<'_>, p: &mut AsyncOnlineParams) -> PyResult<()> {
     f.count("seek", &mut p.seek)?;
     f.num("seek_wait", &mut p.seek_wait)?;
     f.num("seek_reach", &mut p.seek_reach)?;
-    f.num("seek_spread", &mut p.seek_spread)
+    f.num("seek_spread", &mut p.seek_spread)?;
+    f.count("seek_scans", &mut p.seek_scans)?;
+    f.num("seek_beam", &mut p.seek_beam)?;
+    f.num("seek_extent", &mut p.seek_extent)?;
+    f.num("seek_join", &mut p.seek_join)?;
+    f.num("seek_bump", &mut p.seek_bump)
 }
 
 fn pusher(f: &mut Fields<'_>, p: &mut PusherParams) -> PyResult<()> {

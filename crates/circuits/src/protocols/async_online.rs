@@ -47,8 +47,8 @@
 //! at most [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a
 //! turn of a right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then
 //! 120-280 mm along the next face, not on its corner). A spin that finds no face (the object
-//! moved while the robot went round) is followed by a sonar search ([`seek`]): stand still until
-//! every unit has pinged, turn to one of the nearest echoes and approach it.
+//! moved while the robot went round) is followed by a sonar search ([`seek`]): scan the ring,
+//! turn to the nearest extended surface (not another robot standing still) and approach it.
 //!
 //! # When the object comes back
 //!
@@ -94,16 +94,16 @@
 
 use core::convert::Infallible;
 
-use mobot_core::bus::{Bus, SonarRing};
-use mobot_core::units::{Seconds, SonarId};
+use mobot_core::bus::Bus;
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
-use crate::align::{AlignParams, Aligned, align, approach};
+use crate::align::{AlignParams, Aligned, align};
 use crate::contact::BumperLayout;
 use crate::graze::{GrazeParams, Grazed, graze};
 use crate::prim_push::{PushParams, prim_push};
 use crate::push_track::{PushTrackParams, Slide, Tracked, pushing_angle, turn_to_push};
 use crate::rng::Rng;
+use crate::seek::{SeekParams, seek};
 use crate::spin::{SpinParams, spin};
 
 /// The settings of ASYNC-ONLINE.
@@ -132,15 +132,30 @@ pub struct AsyncOnlineParams {
     pub regraze: u32,
     /// The largest angle off the old face's normal at which a spin clears the corner, degrees.
     pub clear_angle: f32,
-    /// When a spin finds nothing: look for the nearest sonar echo and approach it, at most this
-    /// many times before trying the spin's search again.
+    /// When a spin finds nothing: search by sonar ([`seek`], which turns to the nearest
+    /// extended surface and approaches it), at most this many times before trying the spin's
+    /// search again.
     pub seek: u32,
-    /// How long to stand still so that every sonar unit has pinged, s.
+    /// How long the search stands still at each stop so that every sonar unit has pinged, s.
     pub seek_wait: f32,
     /// The longest approach toward a sonar echo, mm.
     pub seek_reach: f32,
     /// The search chooses among the echoes within this many mm of the nearest.
     pub seek_spread: f32,
+    /// Stops of the search's scan, each turned 1/`seek_scans` of the units' spacing (1: the
+    /// ring's own bearings only); see [`SeekParams::scans`].
+    pub seek_scans: u32,
+    /// Full width of one sonar beam, degrees; see [`SeekParams::beam`].
+    pub seek_beam: f32,
+    /// The least lateral extent of a sonar surface taken for the object, mm (above a robot's
+    /// diameter, so that a robot standing still is not); see [`SeekParams::extent`].
+    pub seek_extent: f32,
+    /// The largest range step between adjacent bearings of one sonar surface, mm; see
+    /// [`SeekParams::join`].
+    pub seek_join: f32,
+    /// How much nearer than the sonar surface either side of it something narrow must echo to
+    /// be taken for a robot standing in front of it, mm; see [`SeekParams::bump`].
+    pub seek_bump: f32,
     /// Seed of the robot's own random choices (align's reacquire); give each robot its own.
     pub seed: u64,
 }
@@ -194,6 +209,11 @@ impl Default for AsyncOnlineParams {
             seek_wait: 0.6,
             seek_reach: 2500.0,
             seek_spread: 1000.0,
+            seek_scans: 3,
+            seek_beam: 25.0,
+            seek_extent: 400.0,
+            seek_join: 500.0,
+            seek_bump: 150.0,
             seed: 0,
         }
     }
@@ -334,7 +354,19 @@ async fn spin_round<B: Bus>(
         if found {
             break;
         }
-        found = seek(r, p, rng).await?;
+        let search = SeekParams {
+            wait: p.seek_wait,
+            scans: p.seek_scans,
+            beam: p.seek_beam,
+            extent: p.seek_extent,
+            join: p.seek_join,
+            bump: p.seek_bump,
+            spread: p.seek_spread,
+            reach: p.seek_reach,
+            rotate_vel: p.spin.align.rotate_vel * 2.0,
+            align: p.spin.align,
+        };
+        found = seek(r, &search, rng).await?;
         on_step(AsyncStep::Sought(found));
     }
     Ok(())
@@ -411,44 +443,4 @@ pub async fn push_track_sensing<B: Bus>(
         _ => Some(Tracked::Impediment),
     };
     Ok(Pushed { ended, off_normal })
-}
-
-/// Finds the object again by sonar: stands still until every unit has pinged, turns to one of
-/// the units whose echo is within [`seek_spread`](AsyncOnlineParams::seek_spread) of the nearest
-/// (chosen at random: the nearest echo may be another robot, standing still, and a robot that
-/// always chose it would never leave it), and approaches it. Returns whether it touched
-/// anything.
-pub async fn seek<B: Bus>(
-    r: &Robot<B>,
-    p: &AsyncOnlineParams,
-    rng: &mut Rng,
-) -> Result<bool, MotionError<B::Error>> {
-    r.sleep(Seconds(p.seek_wait)).await?;
-    let n = r.with_bus(|bus| bus.sonar_count()).min(32);
-    let mut echoes = [None::<f32>; 32];
-    for (i, echo) in echoes.iter_mut().enumerate().take(n as usize) {
-        *echo = r.read_sonar(SonarId(i as u8))?.map(|m| m.0);
-    }
-    let Some(nearest) = echoes.iter().flatten().copied().reduce(f32::min) else {
-        return Ok(false);
-    };
-    let near = |e: &Option<f32>| e.is_some_and(|d| d <= nearest + p.seek_spread);
-    let candidates = echoes.iter().filter(|e| near(e)).count();
-    let pick = (rng.next_u64() % candidates as u64) as usize;
-    let Some((unit, Some(range))) = echoes.iter().enumerate().filter(|(_, e)| near(e)).nth(pick)
-    else {
-        return Ok(false);
-    };
-    let bearing = r.with_bus(|bus| bus.sonar_bearing(SonarId(unit as u8))).0;
-    r.tolerate_impediments(
-        r.rotate()
-            .by(crate::contact::wrap(bearing))
-            .vel(p.spin.align.rotate_vel * 2.0),
-    )
-    .await?;
-    let toward = AlignParams {
-        reach: (range + 400.0).min(p.seek_reach),
-        ..p.spin.align
-    };
-    approach(r, &toward).await
 }
