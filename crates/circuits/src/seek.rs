@@ -132,19 +132,18 @@ async fn scan<B: Bus>(
     };
     let mut readings = [Reading::default(); MAX_READINGS];
     let mut count = 0;
-    let mut headings = [0.0f32; MAX_SCANS];
-    for (stop, heading) in headings.iter_mut().enumerate().take(scans) {
+    for stop in 0..scans {
         if stop > 0 {
             r.tolerate_impediments(r.rotate().by(step).vel(p.rotate_vel))
                 .await?;
         }
         r.sleep(Seconds(p.wait)).await?;
-        *heading = r.odometry()?.heading.0;
+        let heading = r.odometry()?.heading.0;
         for unit in 0..n {
             let id = SonarId(unit as u8);
             readings[count] = Reading {
                 // In the odometry frame for now.
-                bearing: *heading + r.with_bus(|bus| bus.sonar_bearing(id)).0,
+                bearing: heading + r.with_bus(|bus| bus.sonar_bearing(id)).0,
                 range: r.read_sonar(id)?.map(|m| m.0),
             };
             count += 1;

@@ -21,7 +21,8 @@
 //!   they turn it the same way. Impediments per run 3.9, 8.7, 12.3; grazes 7.1, 19.8, 26.6;
 //!   missed spins 4.2, 5.5, 8.2 (2, 3, 4 robots);
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
-//!   in the next 300 s (mean 336°, 1.12°/s).
+//!   in the next 300 s (mean 336°, 1.12°/s). Remeasured with the servo's anti-windup restored
+//!   and the extended-surface search (below): 20/20, by 111-487° (mean 324°, 1.08°/s).
 //!
 //! # Why more robots are not faster (diagnosis)
 //!
@@ -57,11 +58,16 @@
 //!   alone), because the others move the couch while a robot goes round a corner or backs off.
 //!   Each extra robot's push time is paid for with everybody's recovery time.
 //!
-//! A weakness seen on the way: the sonar search can latch onto a robot that stands still. A
-//! servo change (an anti-windup of the reference, tried and reverted) shifted the halted-robot
-//! runs chaotically and the other robot then carried on in only 16/20; traced (seed 8,
-//! `ASYNC_HALT=60 ASYNC_TRACE=1`), it found the halted robot by sonar, pushed it for 2 s,
-//! slid off (contact break), spun into nothing and searched again, for 300 s.
+//! A weakness seen on the way, and fixed: the sonar search latched onto a robot that stood
+//! still. The servo's anti-windup of the reference shifted the halted-robot runs chaotically,
+//! and with the first search (turn to one of the echoes near the nearest) the other robot then
+//! carried on in only 16/20 (seeds 3, 4, 8, 19); traced (`ASYNC_HALT=60 ASYNC_TRACE=1`), it
+//! found the halted robot by sonar, pushed it for 2-3 s, slid off (contact break), spun into
+//! nothing and searched again, for minutes (seed 3: the halted robot stood at a corner of the
+//! long face, 0.86 m from the searcher, the face behind and beside it at 1.1-2 m). The search
+//! is now its own circuit ([`seek`](mobot_circuits::seek), tests/seek.rs): it scans 24 bearings
+//! and turns to the nearest *extended* surface, passing over anything robot-sized standing in
+//! front of it; the halt experiment is 20/20 again with the anti-windup.
 
 mod common;
 
@@ -661,7 +667,9 @@ const CARRIES_ON_DEG: f64 = 90.0;
 /// Robot 0's program ends at `HALT_AT` (raced against a sleep: the dropped motion stops its
 /// axes) and it stands where it stopped, holding its position; robot 1 runs on alone. Asserted:
 /// in at least 95% of the runs the couch turns on clockwise by `CARRIES_ON_DEG` or more between
-/// `AFTER` and `HALT_LIMIT`.
+/// `AFTER` and `HALT_LIMIT`. The halted robot is often near the couch when the other loses it,
+/// so this leans on the sonar search passing over a robot standing still (tests/seek.rs);
+/// measured 20/20 (at least 111°, mean 324°).
 #[test]
 fn when_one_robot_stops_the_other_carries_on_turning() {
     let runs = over_seeds(0..20, |seed| {
