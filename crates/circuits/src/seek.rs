@@ -1,6 +1,6 @@
 //! `(seek)`: finding the object again by sonar when a spin found no face, as section 5.2 finds
 //! the end of a face: "(II) is detected using a sonar-based wall/corner detection algorithm of
-//! [JR93]". What makes a wall a wall to a sonar ring is that it is *extended*: it echoes on
+//! \[JR93\]". What makes a wall a wall to a sonar ring is that it is *extended*: it echoes on
 //! several adjacent beams at ranges that run on from one beam to the next, where a robot, a
 //! disc a third of a metre across, echoes on one or two.
 //!
@@ -211,10 +211,13 @@ fn surface_bearing(readings: &[Reading], p: &SeekParams, rng: &mut Rng) -> Optio
         }
         let mut in_front = [false; MAX_READINGS];
         mark_in_front(readings, first, len, p, &mut in_front);
-        for j in 1..len - 1 {
-            if in_front[j] {
-                continue;
-            }
+        for (j, _) in in_front
+            .iter()
+            .enumerate()
+            .take(len - 1)
+            .skip(1)
+            .filter(|(_, standing)| !**standing)
+        {
             let k = (first + j) % n;
             nearest = nearest.min(readings[k].range.unwrap_or(f32::INFINITY));
             candidates[found] = k;

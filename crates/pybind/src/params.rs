@@ -273,7 +273,10 @@ fn async_online(f: &mut Fields<'_>, p: &mut AsyncOnlineParams) -> PyResult<()> {
     f.num("seek_wait", &mut p.seek_wait)?;
     f.num("seek_reach", &mut p.seek_reach)?;
     f.num("seek_spread", &mut p.seek_spread)?;
-    f.count("seek_scans", &mut p.seek_scans)?;
+    // The scan holds at most four stops' readings (more would be ignored): say so.
+    let mut scans = u64::from(p.seek_scans);
+    f.whole("seek_scans", &mut scans, 4)?;
+    p.seek_scans = scans as u32;
     f.num("seek_beam", &mut p.seek_beam)?;
     f.num("seek_extent", &mut p.seek_extent)?;
     f.num("seek_join", &mut p.seek_join)?;
