@@ -7,9 +7,11 @@
 //! sends nothing.
 //!
 //! Measured (2026-12-12, seeds 0-19, deterministic): 2Mθ 17/20 succeed, the communicating pair
-//! 19/20 (on main with the exact floor stick, 14:10 UTC: 2Mθ 18/20, the pair 19/20). The pair's steps always come two by two (one robot decides, the other follows the
+//! 19/20 (on main with the exact floor stick, 14:10 UTC: 2Mθ 18/20, the pair 19/20; at 0f7fa5a
+//! with 2Mθ's 150 mm step, which the pair steps by too, and its carried departure: 2Mθ 19/20,
+//! the pair 19/20, 2Mθ's one failure seed 13 held at 6.3°). The pair's steps always come two by two (one robot decides, the other follows the
 //! step it hears of), 2 or 4 per run beyond the pair's window; its one failure ends square
-//! within 5.6° of the 5° bound (seed 13). 2Mθ's failures: one run turns away (60°, |cof| =
+//! within 5.6° of the 5° bound (seed 13). 2Mθ's failures at 17/20: one run turns away (60°, |cof| =
 //! 227 mm, where the communicating pair steps twice and succeeds), one ends at 6.3°, one stalls
 //! after 10 steps. The pair sends 4-byte readings at 20 Hz each: ~49 kbit per 3 m run,
 //! ~1.2 kbit/s; 2Mθ sends nothing.

@@ -13,16 +13,21 @@
 //! sideways by at most 150 mm. The same seeds are run with two plain SPR robots (align ∥
 //! prim-push), which have no way to move along the face.
 //!
-//! Measured (40 seeds, deterministic; main of 2026-12-12 14:10 UTC, exact floor stick): 2Mθ
-//! 34/40 succeed, SPR 24/40. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 24/26 runs and
-//! SPR in 23/26 (their failures sit at its edge, |cof| ≈ 123 mm); beyond it 2Mθ succeeds in
-//! 10/14 and SPR in 1/14. Mean |drift| 49 mm (2Mθ) vs 254 mm (SPR). 2Mθ does **not** reach the
-//! target everywhere: in 4 runs (|cof| ≥ 164 mm) one step along the face does not stop the turn
-//! and the box turns away (60°), which makes 2Mθ's *mean* |heading change| (7.9°) worse than
-//! SPR's (6.2°); in 2 runs the box is held straight but at 5.2-6.3°, just past the 5° bound (the
-//! ~3° resolution plus the turn while the robots react). Tried and left out: counting a carried
-//! departure that grows by another `approx=?` as fresh (a second step when one was not enough):
-//! 33/40, mean |heading change| 4.9°, but two runs hunted to the time limit.
+//! Measured (40 seeds, deterministic; 2026-12-12 on main at 0f7fa5a, the servo anti-windup in,
+//! with the 150 mm step and the carried departure of the module docs): 2Mθ **38/40** succeed,
+//! SPR 24/40. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 24/26 runs and SPR in 23/26;
+//! beyond it, out to the ±20 % edge, 2Mθ succeeds in 14/14 and SPR in 1/14. Mean |heading
+//! change| 2.3° (2Mθ) vs 6.2° (SPR), max 6.5° vs 24.7°; mean |drift| 20 mm vs 254 mm. The two
+//! failures are held straight but past the 5° bound: seed 13 (|cof| 124 mm) stepped once and
+//! was held at ~4°, then crept to 6.3° (the ring cannot see a creep between 3° and ~28°), and
+//! seed 29 (69 mm) hunted, 16 steps, to 6.5° and 2.83 m at the time limit. These seeds are not
+//! the whole story: seeds 40-79 give 33/40 (80 seeds 71/80, 89 %): five held at 5.3-6.9°
+//! after one step each, one hunted (seed 78, ten steps, ended at 41°) and one turned away
+//! (seed 57, |cof| 216 mm: one robot stepped alone, its partner turned the box on). Before this change (step 100 mm, the carried departure re-read at each push):
+//! 34/40, 4 runs turned away at |cof| ≥ 164 mm.
+//!
+//! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
+//! printed, then the summaries).
 
 mod common;
 
@@ -155,14 +160,27 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
         "section 5.1: the protocol, not the push, keeps the box straight",
     );
-    // Measured (see the module docs): 2Mθ 34/40, SPR 24/40; mean |drift| 49 mm vs 254 mm. The
-    // report's target is not met in every run, and 2Mθ's mean |heading change| is *worse* than
-    // SPR's (its failures turn the box away, 60°); these bounds hold what was measured, with a
-    // margin of two runs and of 40 % on the drift ratio.
-    assert!(a.ok * 4 >= 3 * n, "2Mθ: {}/{n} succeeded", a.ok);
-    assert!(a.ok >= b.ok + 6, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
+    // Measured (see the module docs): 2Mθ 38/40, SPR 24/40; beyond the window 14/14 vs 1/14;
+    // mean |heading change| 2.3° vs 6.2°, mean |drift| 20 mm vs 254 mm. The bounds hold what
+    // was measured with a margin of three runs (seeds 40-79 give 33/40: the margin is for
+    // changes elsewhere, not a claim of 95 %), and of about a third on the ratios.
+    assert!(a.ok * 8 >= 7 * n, "2Mθ: {}/{n} succeeded", a.ok);
+    assert!(a.ok >= b.ok + 10, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
+    let beyond: Vec<&Run> = two.iter().filter(|r| r.cof.abs() > w).collect();
+    let beyond_ok = beyond.iter().filter(|r| r.ok()).count();
     assert!(
-        b.mean_drift >= 3.0 * a.mean_drift,
+        beyond_ok * 4 >= 3 * beyond.len(),
+        "2Mθ beyond the pair's window: {beyond_ok}/{} succeeded",
+        beyond.len()
+    );
+    assert!(
+        2.0 * a.mean_heading <= b.mean_heading,
+        "mean |heading change|: 2Mθ {:.2}°, SPR {:.2}°",
+        a.mean_heading,
+        b.mean_heading
+    );
+    assert!(
+        b.mean_drift >= 8.0 * a.mean_drift,
         "mean |drift|: 2Mθ {:.1} mm, SPR {:.1} mm",
         a.mean_drift,
         b.mean_drift

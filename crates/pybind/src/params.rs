@@ -254,6 +254,7 @@ fn two_m_theta(f: &mut Fields<'_>, p: &mut TwoMThetaParams) -> PyResult<()> {
     f.num("tolerance", &mut p.tolerance)?;
     f.count("settle", &mut p.settle)?;
     f.num("grace", &mut p.grace)?;
+    f.num("rearm", &mut p.rearm)?;
     f.num("back_off", &mut p.back_off)?;
     f.num("step", &mut p.step)?;
     f.num("turn_vel", &mut p.turn_vel)?;

@@ -51,24 +51,52 @@
 //! Because the heading is held, a shift does not make θ read θ₀ again: the robot comes back
 //! to the face with its original heading, and while the object is still turned by more than
 //! ~3° the same departure is still there. Read literally, "push until θ(t) ≠ θ₀" would then end
-//! every push at its first tick and the robots would walk off the face. So a departure that was
-//! already there when the push began does not end it (unless the push has gone
-//! [`grace`](TwoMThetaParams::grace) mm, by default never): only a *fresh* departure does, one
-//! after θ has read θ₀ again during the push. The sequence is therefore: the object turns by
-//! ~3°, both robots step toward the centre of friction, the pair now straddles it (both forces
-//! within the limit) and the object stops turning, at the heading it had reached; if a later
-//! push turns it back through θ₀ and ~3° beyond, the robots step the other way. The object's
-//! line of travel is the held headings', +x, and its heading stays within the resolution plus
-//! what it turns while the robots react (in the experiment, up to ~6°).
+//! every push at its first tick and the robots would walk off the face. So the departure that
+//! caused the last shift is *carried* into the pushes after it and does not end them (unless a
+//! push has gone [`grace`](TwoMThetaParams::grace) mm, by default never): only a *fresh*
+//! departure does, one after θ has read θ₀ again for [`rearm`](TwoMThetaParams::rearm) mm of
+//! pushing. The carried sign is the robot's memory of its last shift, not a fresh reading when
+//! the push begins: a robot pressing back onto a face turned just past the ~3° threshold closes
+//! both front switches for a moment (the ring gives a little), reads θ₀ for ~0.2 s, and with
+//! the start reading as the reference it took the next +15° for a fresh departure and stepped a
+//! second time, alone, while its partner turned the box away (seed 4 of the experiment; the
+//! `rearm` distance is what tells that flicker from a real return).
 //!
-//! Measured limits (tests/two_m_theta.rs): if one step does not bring the centre of friction
+//! The sequence is therefore: the object turns by ~3°, both robots step toward the centre of
+//! friction, the pair now straddles it (both forces within the limit) and the object stops
+//! turning, at the heading it had reached; if a later push turns it back through θ₀ and ~3°
+//! beyond, the robots step the other way. The object's line of travel is the held headings',
+//! +x, and its heading is held where the reaction left it: the ~3° resolution plus what it
+//! turned while the robots reacted (in the experiment a median of 3.8° at 15 s, quartiles
+//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (their
+//! encoders' noise): at most ~±2° over 3 m either way, and the ring cannot see it, since it
+//! reads +15° from ~3° to ~28°. That is where the remaining failures come from (see below).
+//!
+//! # What the physics allows: which offsets can be held at all
+//!
+//! Two pushers `d` apart, each limited to `F`, on an object of floor friction `f = μ m g`, hold
+//! it straight only while its centre of friction lies within `w = d (F/f − ½)` of their
+//! midpoint (moment balance of two forces on one face). In the experiment (d = 600 mm,
+//! F = 70 N, f = 98 N) w ≈ 129 mm; effectively ~122 mm (SPR starts to fail there). The midpoint
+//! can go as far as the contacts can along the 1200 mm face, |midpoint| ≤ 600 − 300 mm, so
+//! every offset up to |cof| ≈ 300 + 129 ≈ 430 mm (36 % of the face) can be held straight, the
+//! whole ±20 % (±240 mm) among them. Turning a box *back* needs more: the pair's window must
+//! lie wholly past the centre of friction, midpoint beyond cof + w, which the face allows only
+//! for |cof| ≲ 300 − 129 ≈ 170 mm. So for larger offsets a turn, once made, can only be stopped,
+//! not undone: the protocol has to stop it at the first step, near the 3° threshold.
+//!
+//! # Measured limits
+//!
+//! In tests/two_m_theta.rs: if one step does not bring the centre of friction
 //! inside the pair's window, the object keeps turning and, with the default infinite grace, the
 //! push never ends (the box turns away). A finite grace makes the robots step again on a
-//! persisting departure, but in the experiment that made them hunt across the window and did
-//! worse overall (seeds 0–19: grace 40 mm: 13/20 runs succeeded, 200 mm: 9/20, 400 mm: 10/20,
-//! never: 16/20).
+//! persisting departure, but a box held straight at 4° is a persisting departure too, so the
+//! robots hunt across the window (80 seeds, step 150 mm: grace 60 mm 50/80 succeed, 150 mm
+//! 47/80, never 71/80; with the old step of 100 mm, seeds 0–19: 40 mm 13/20, 200 mm 9/20,
+//! 400 mm 10/20, never 16/20).
 //! The robots also read the departure at slightly different object angles (their held headings
-//! differ by their start and encoder errors), so sometimes only one of them steps.
+//! differ by up to 2° from their start jitter), so sometimes only one of them steps, and the
+//! other, pushing alone, turns the box on.
 //!
 //! # translate-left/right on a synchro drive
 //!
@@ -79,13 +107,14 @@
 //! *not* re-align: aligning would turn the robot's heading onto the turned face and throw away the
 //! reference that θ₀ was measured against (that is SPR, which has no reference).
 //!
-//! The step: the pair can hold the object straight while its centre of friction lies within
-//! `w = d (F/f − ½)` of the pair's midpoint (d: the robots' spacing, F: each robot's force limit,
-//! f = μ m g: the object's floor friction; moment balance of two forces on one face). One step
-//! moves the midpoint by the step, so a step below `2w` cannot jump over that window. The
-//! default 100 mm fits the experiment's box (d = 600 mm, F = 70 N, f = 98 N: w ≈ 130 mm); the
-//! robots know none of these numbers, so it is a parameter. (In the experiment SPR starts to fail
-//! at |cof| ≈ 122 mm, so the effective window is a little narrower than the formula's.)
+//! The step: one step moves the pair's midpoint by [`step`](TwoMThetaParams::step), so a step
+//! below `2w` cannot jump over the window, and one step stops the turn for every offset from
+//! the window's edge (`w`) to `w + step`. For the experiment's ±20 % (offsets beyond the window
+//! run from ~122 mm to 240 mm) one step does it if it is at least 240 − 122 = 118 mm and at most
+//! 2 × 122 = 244 mm; the default 150 mm lies in between (32 mm spare at 240 mm). The old 100 mm
+//! did not reach past |cof| ≈ 222 mm, and those runs turned the box away. Steps of 130 and
+//! 170 mm did worse on 80 seeds (66/80 and 69/80 against 71/80: more runs left short, or more
+//! hunting). The robots know none of these numbers, so it is a parameter.
 //!
 //! # Impediments
 //!
@@ -132,6 +161,10 @@ pub struct TwoMThetaParams {
     /// `f32::INFINITY`: only a fresh departure ends a push (see the module docs for why, and for
     /// what finite values did in the experiment).
     pub grace: f32,
+    /// How far a push must go with θ(t) reading θ₀ again before a later departure counts as
+    /// fresh, mm (a robot pressing onto a face turned just past the threshold reads θ₀ for a
+    /// moment without the face having come back).
+    pub rearm: f32,
     /// How far a shift backs off the face before turning, mm.
     pub back_off: f32,
     /// How far a shift steps along the face, mm.
@@ -153,8 +186,9 @@ impl Default for TwoMThetaParams {
             tolerance: 5.0,
             settle: 3,
             grace: f32::INFINITY,
+            rearm: 20.0,
             back_off: 40.0,
-            step: 100.0,
+            step: 150.0,
             turn_vel: 90.0,
             turn_accel: 180.0,
             move_vel: 200.0,
@@ -195,9 +229,10 @@ pub async fn shift<B: Bus>(
 }
 
 /// The push's `'until` predicate: Figure 12's `(if (not (approx=? theta initial-angle)) (sign
-/// (- theta initial-angle)) #f)`, with the two refinements described in the module docs (a
-/// departure must last [`settle`](TwoMThetaParams::settle) ticks, and one carried over from
-/// before the push is given [`grace`](TwoMThetaParams::grace) mm to correct itself).
+/// (- theta initial-angle)) #f)`, with the refinements described in the module docs (a
+/// departure must last [`settle`](TwoMThetaParams::settle) ticks; the one that caused the last
+/// shift is carried and given [`grace`](TwoMThetaParams::grace) mm to correct itself, until θ
+/// has read θ₀ again for [`rearm`](TwoMThetaParams::rearm) mm).
 #[derive(Clone, Copy, Debug)]
 pub struct Departure {
     layout: BumperLayout,
@@ -207,22 +242,30 @@ pub struct Departure {
     settle: u32,
     carried: i8,
     run: u32,
+    rearm: f32,
+    back_since: Option<f32>,
 }
 
 impl Departure {
-    /// The predicate of one push against `theta0`, the bumpers reading `start` when it begins.
-    pub fn new(layout: BumperLayout, theta0: f32, p: &TwoMThetaParams, start: Option<f32>) -> Self {
-        let mut d = Departure {
+    /// The predicate of one push against `theta0`, `carried` being the sign of the departure
+    /// still standing when it begins (the one that caused the last shift, 0 for none).
+    pub fn new(layout: BumperLayout, theta0: f32, p: &TwoMThetaParams, carried: i8) -> Self {
+        Departure {
             layout,
             theta0,
             tolerance: p.tolerance,
             grace: p.grace,
             settle: p.settle.max(1),
-            carried: 0,
+            carried,
             run: 0,
-        };
-        d.carried = start.map_or(0, |t| d.sign(t));
-        d
+            rearm: p.rearm,
+            back_since: None,
+        }
+    }
+
+    /// The departure still standing: 0 once the push has read θ₀ again.
+    pub fn carried(&self) -> i8 {
+        self.carried
     }
 
     /// The sign of θ − θ₀: 0 when `approx=?`.
@@ -245,11 +288,17 @@ impl Departure {
         };
         let sign = self.sign(theta.0);
         if sign == 0 {
-            // Back to θ₀: any later departure is a fresh one.
-            self.carried = 0;
+            // Back to θ₀ for `rearm` mm of pushing (not while the robot presses onto a face
+            // turned just past the threshold, which closes both front switches for a moment):
+            // any later departure is a fresh one.
+            let since = *self.back_since.get_or_insert(s.distance);
+            if libm::fabsf(s.distance - since) >= self.rearm {
+                self.carried = 0;
+            }
             self.run = 0;
             return None;
         }
+        self.back_since = None;
         if sign == self.carried && libm::fabsf(s.distance) < self.grace {
             self.run = 0;
             return None;
@@ -273,10 +322,14 @@ pub async fn two_m_theta<B: Bus>(
     }
     // θ₀ ← (measure-theta). Without contact, the face is taken to be square ahead.
     let theta0 = measure_theta(r)?.map_or(0.0, |d| d.0);
+    let mut carried = 0;
     loop {
-        let start = measure_theta(r)?.map(|d| d.0);
-        let mut departure = Departure::new(layout, theta0, p, start);
+        let mut departure = Departure::new(layout, theta0, p, carried);
         let pushed = prim_push(r, &p.push, |s: &MotionStatus| departure.check(s)).await?;
+        carried = departure.carried();
+        if let Outcome::Until(sign) = pushed {
+            carried = sign;
+        }
         let side = match pushed {
             Outcome::Until(sign) if sign > 0 => Shift::Left,
             Outcome::Until(_) => Shift::Right,

@@ -47,7 +47,7 @@ def two_m_theta(r: Robot) -> None:
 
 def two_m_theta_with(**params: Any) -> Program:
     """Protocol 2Mθ with settings ``TwoMThetaParams`` (push={...}, tolerance, settle, grace,
-    back_off, step, turn_vel, turn_accel, move_vel, approach={...})."""
+    rearm, back_off, step, turn_vel, turn_accel, move_vel, approach={...})."""
     return _with("two-m-theta", params)
 
 
