@@ -38,6 +38,14 @@
 //! 5.0-9.7°, past the bound. Where the robots stand matters: an early trial of this
 //! space with headings up to ±5° and gaps up to 20 mm gave 1/6. 2Mθ is not near complete here,
 //! and is not fixed in this crate: the numbers are for the circuits' owners (issue 4).
+//!
+//! After issue 4's change to the protocol (a 150 mm step, the departure carried across a
+//! shift; the experiment went from 34/40 to 38/40), 2026-12-12 at 69ae077, the same command:
+//! **19/40 = 0.475, [0.33, 0.63]** (TOMMY 10/20, LILY 9/20): 10 turned away, 5 short of 3 m at
+//! 110 s, 6 went 3 m at 5.1-9.2°. Here the robots stand anywhere on their halves (their
+//! spacing varies) with headings within ±3°, so the pair's window and one step's reach vary
+//! with them, and the protocol's fixed step does not fit every draw. To rerun: `cargo build -p mobot-supermodularity --example
+//! explore`, then `$CARGO_TARGET_DIR/debug/examples/explore two-m-theta 40 2 ring 0`.
 
 use std::cell::Cell;
 use std::rc::Rc;
