@@ -18,13 +18,14 @@
 //! SPR 24/40. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 24/26 runs and SPR in 23/26;
 //! beyond it, out to the ±20 % edge, 2Mθ succeeds in 14/14 and SPR in 1/14. Mean |heading
 //! change| 2.3° (2Mθ) vs 6.2° (SPR), max 6.5° vs 24.7°; mean |drift| 20 mm vs 254 mm. The two
-//! failures are held straight but past the 5° bound: seed 13 (|cof| 124 mm) stepped once and
-//! was held at ~4°, then crept to 6.3° (the ring cannot see a creep between 3° and ~28°), and
-//! seed 29 (69 mm) hunted, 16 steps, to 6.5° and 2.83 m at the time limit. These seeds are not
+//! failures: seed 13 (|cof| 124 mm) stepped once and was held at ~4°, then crept to 6.3° (the
+//! ring cannot see a creep between 3° and ~28°); seed 29 (69 mm) hunted, 16 steps, and was at
+//! 6.5° and 2.83 m at the time limit. These seeds are not
 //! the whole story: seeds 40-79 give 33/40 (80 seeds 71/80, 89 %): five held at 5.3-6.9°
 //! after one step each, one hunted (seed 78, ten steps, ended at 41°) and one turned away
-//! (seed 57, |cof| 216 mm: one robot stepped alone, its partner turned the box on). Before this change (step 100 mm, the carried departure re-read at each push):
-//! 34/40, 4 runs turned away at |cof| ≥ 164 mm.
+//! (seed 57, |cof| 216 mm: one robot stepped alone, its partner turned the box on). Before
+//! this change (step 100 mm, the carried departure re-read at each push): 34/40, 4 runs turned
+//! away at |cof| ≥ 164 mm.
 //!
 //! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
 //! printed, then the summaries).

@@ -68,9 +68,10 @@
 //! beyond, the robots step the other way. The object's line of travel is the held headings',
 //! +x, and its heading is held where the reaction left it: the ~3° resolution plus what it
 //! turned while the robots reacted (in the experiment a median of 3.8° at 15 s, quartiles
-//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (their
-//! encoders' noise): at most ~±2° over 3 m either way, and the ring cannot see it, since it
-//! reads +15° from ~3° to ~28°. That is where the remaining failures come from (see below).
+//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (most
+//! likely their encoders' noise): up to ~2° from 15 s to the end of the 3 m, either way, and
+//! the ring cannot see it, since it reads +15° from ~3° to ~28°. That is where the remaining
+//! failures come from (see below).
 //!
 //! # What the physics allows: which offsets can be held at all
 //!
@@ -78,18 +79,19 @@
 //! it straight only while its centre of friction lies within `w = d (F/f − ½)` of their
 //! midpoint (moment balance of two forces on one face). In the experiment (d = 600 mm,
 //! F = 70 N, f = 98 N) w ≈ 129 mm; effectively ~122 mm (SPR starts to fail there). The midpoint
-//! can go as far as the contacts can along the 1200 mm face, |midpoint| ≤ 600 − 300 mm, so
-//! every offset up to |cof| ≈ 300 + 129 ≈ 430 mm (36 % of the face) can be held straight, the
-//! whole ±20 % (±240 mm) among them. Turning a box *back* needs more: the pair's window must
-//! lie wholly past the centre of friction, midpoint beyond cof + w, which the face allows only
-//! for |cof| ≲ 300 − 129 ≈ 170 mm. So for larger offsets a turn, once made, can only be stopped,
-//! not undone: the protocol has to stop it at the first step, near the 3° threshold.
+//! can go as far as the contacts can along the 1200 mm face, |midpoint| < 600 − 300 mm (less a
+//! margin for the contact to stay clear of the corner), so every offset up to |cof| ≈ 400 mm
+//! (a third of the face) can be held straight, the whole ±20 % (±240 mm) among them. Turning a
+//! box *back* needs more: the pair's window must lie wholly past the centre of friction,
+//! midpoint beyond cof + w, which the face allows only for |cof| ≲ 300 − 129 ≈ 170 mm. So for
+//! larger offsets a turn, once made, can only be stopped, not undone: the protocol has to stop
+//! it at the first step, near the 3° threshold.
 //!
 //! # Measured limits
 //!
-//! In tests/two_m_theta.rs: if one step does not bring the centre of friction
-//! inside the pair's window, the object keeps turning and, with the default infinite grace, the
-//! push never ends (the box turns away). A finite grace makes the robots step again on a
+//! In tests/two_m_theta.rs: if one step does not bring the centre of friction inside the
+//! pair's window, the object keeps turning and, with the default infinite grace, the push never
+//! ends (the box turns away). A finite grace makes the robots step again on a
 //! persisting departure, but a box held straight at 4° is a persisting departure too, so the
 //! robots hunt across the window (80 seeds, step 150 mm: grace 60 mm 50/80 succeed, 150 mm
 //! 47/80, never 71/80; with the old step of 100 mm, seeds 0–19: 40 mm 13/20, 200 mm 9/20,

@@ -44,8 +44,9 @@
 //! **19/40 = 0.475, [0.33, 0.63]** (TOMMY 10/20, LILY 9/20): 10 turned away, 5 short of 3 m at
 //! 110 s, 6 went 3 m at 5.1-9.2°. Here the robots stand anywhere on their halves (their
 //! spacing varies) with headings within ±3°, so the pair's window and one step's reach vary
-//! with them, and the protocol's fixed step does not fit every draw. To rerun: `cargo build -p mobot-supermodularity --example
-//! explore`, then `$CARGO_TARGET_DIR/debug/examples/explore two-m-theta 40 2 ring 0`.
+//! with them, and the protocol's fixed step does not fit every draw. To rerun: `cargo build
+//! -p mobot-supermodularity --example explore`, then
+//! `$CARGO_TARGET_DIR/debug/examples/explore two-m-theta 40 2 ring 0`.
 
 use std::cell::Cell;
 use std::rc::Rc;
