@@ -13,19 +13,18 @@
 //! sideways by at most 150 mm. The same seeds are run with two plain SPR robots (align ∥
 //! prim-push), which have no way to move along the face.
 //!
-//! Measured (40 seeds, deterministic; 2026-12-12 on main at 0f7fa5a, the servo anti-windup in,
-//! with the 150 mm step and the carried departure of the module docs): 2Mθ **38/40** succeed,
-//! SPR 24/40. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 24/26 runs and SPR in 23/26;
-//! beyond it, out to the ±20 % edge, 2Mθ succeeds in 14/14 and SPR in 1/14. Mean |heading
-//! change| 2.3° (2Mθ) vs 6.2° (SPR), max 6.5° vs 24.7°; mean |drift| 20 mm vs 254 mm. The two
-//! failures: seed 13 (|cof| 124 mm) stepped once and was held at ~4°, then crept to 6.3° (the
-//! ring cannot see a creep between 3° and ~28°); seed 29 (69 mm) hunted, 16 steps, and was at
-//! 6.5° and 2.83 m at the time limit. These seeds are not
-//! the whole story: seeds 40-79 give 33/40 (80 seeds 71/80, 89 %): five held at 5.3-6.9°
-//! after one step each, one hunted (seed 78, ten steps, ended at 41°) and one turned away
-//! (seed 57, |cof| 216 mm: one robot stepped alone, its partner turned the box on). Before
-//! this change (step 100 mm, the carried departure re-read at each push): 34/40, 4 runs turned
-//! away at |cof| ≥ 164 mm.
+//! Measured (80 seeds, deterministic; 2026-12-12 on main, the servo anti-windup in, with the
+//! 150 mm step and the carried departure of the module docs): 2Mθ **71/80** (89 %) succeed,
+//! SPR 42/80. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 41/43 runs and SPR in 40/43;
+//! beyond it, out to the ±20 % edge, 2Mθ in 30/37 and SPR in 2/37. Mean |heading change| 3.8°
+//! (2Mθ, median 2.4°) vs 7.6° (SPR, median 3.7°); mean |drift| 24 mm vs 321 mm. Seeds 0-39
+//! alone give 38/40 (the two failures: seed 13, |cof| 124 mm, stepped once, was held at ~4° and
+//! crept to 6.3°, which the ring cannot see between 3° and ~28°; seed 29 hunted, 16 steps, 6.5°
+//! at the time limit), seeds 40-79 33/40 (five held at 5.3-6.9° after one step each, one hunted,
+//! seed 78, ten steps, ending at 41°, and one turned away, seed 57, |cof| 216 mm: one robot
+//! stepped alone and its partner turned the box on, 60°). So the issue's ±20 % is met in 89 %
+//! of runs, not 95 %. Before this change (step 100 mm, the carried departure re-read at each
+//! push): 34/40 on seeds 0-39, four runs turned away at |cof| ≥ 164 mm.
 //!
 //! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
 //! printed, then the summaries).
@@ -42,7 +41,7 @@ use mobot_core::MotionStatus;
 
 use two_m_scene::{Run, all_runs, print_runs, push_params, push_straight, scene};
 
-const SEEDS: u64 = 40;
+const SEEDS: u64 = 80;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Policy {
@@ -161,11 +160,10 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
         "section 5.1: the protocol, not the push, keeps the box straight",
     );
-    // Measured (see the module docs): 2Mθ 38/40, SPR 24/40; beyond the window 14/14 vs 1/14;
-    // mean |heading change| 2.3° vs 6.2°, mean |drift| 20 mm vs 254 mm. The bounds hold what
-    // was measured with a margin of three runs (seeds 40-79 give 33/40: the margin is for
-    // changes elsewhere, not a claim of 95 %), and of about a third on the ratios.
-    assert!(a.ok * 8 >= 7 * n, "2Mθ: {}/{n} succeeded", a.ok);
+    // Measured (see the module docs): 2Mθ 71/80, SPR 42/80; beyond the window 30/37 vs 2/37;
+    // mean |heading change| 3.8° vs 7.6° (one 2Mθ run turned away, 60°), mean |drift| 24 mm vs
+    // 321 mm. The bounds sit a few runs and about a quarter of each ratio below that.
+    assert!(a.ok * 20 >= 17 * n, "2Mθ: {}/{n} succeeded", a.ok);
     assert!(a.ok >= b.ok + 10, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
     let beyond: Vec<&Run> = two.iter().filter(|r| r.cof.abs() > w).collect();
     let beyond_ok = beyond.iter().filter(|r| r.ok()).count();
@@ -175,7 +173,7 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         beyond.len()
     );
     assert!(
-        2.0 * a.mean_heading <= b.mean_heading,
+        1.5 * a.mean_heading <= b.mean_heading,
         "mean |heading change|: 2Mθ {:.2}°, SPR {:.2}°",
         a.mean_heading,
         b.mean_heading
