@@ -12,16 +12,20 @@
 //! minutes of wall time for the file with `--test-threads 1` on two cores shared with four
 //! other builds, about 6 minutes on a quiet machine):
 //!
-//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-896 s (mean
-//!   645 s, 1.67°/s); the largest turn back (counter-clockwise from the furthest point reached)
-//!   in any run was 56°. Without the protocol's repeated graze, 17/20 (mean 686 s);
-//! - rate against the robot count (seeds 0-9, 300 s): 2 robots 1.69°/s (per seed 0.90-2.24),
-//!   3 robots 1.39°/s (0.55-1.88, −18%), 4 robots 1.32°/s (0.73-2.19, −22%); one robot alone
-//!   1.64°/s (1.45-1.75). More robots are **not** faster here, so the test asserts only that
-//!   they turn it the same way. Impediments per run 3.9, 8.7, 12.3; grazes 7.1, 19.8, 26.6;
-//!   missed spins 4.2, 5.5, 8.2 (2, 3, 4 robots);
+//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-852 s (mean
+//!   671 s, 1.61°/s; re-measured on 0f7fa5a; before the servo change 350-896 s, mean 645 s);
+//!   the largest turn back (counter-clockwise from the furthest point reached) in any run was
+//!   39° (56° before). Without the protocol's repeated graze, 17/20 (mean 686 s; before);
+//! - rate against the robot count (seeds 0-9, 300 s; re-measured on 0f7fa5a, the servo's
+//!   anti-windup restored, which shifts every run chaotically): 2 robots 1.58°/s (per seed
+//!   1.03-2.01), 3 robots 1.48°/s (0.93-1.93, −6%), 4 robots 1.04°/s (0.63-1.69, −34%); one
+//!   robot alone 1.64°/s (1.45-1.75). (Before the servo change: 1.69, 1.39, 1.32, 1.64.) More
+//!   robots are **not** faster here, so the test asserts only that they turn it the same way.
+//!   Impediments per run 4.3, 6.9, 16.8; grazes 8.0, 14.3, 34.3; missed spins 4.0, 6.2, 6.7;
+//!   failed aligns 1.9, 7.5, 13.4 (2, 3, 4 robots);
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
-//!   in the next 300 s (mean 336°, 1.12°/s).
+//!   in the next 300 s (mean 336°, 1.12°/s), before the servo change; with it 16/20 (the
+//!   sonar search is being reworked for that, see below).
 //!
 //! # Why more robots are not faster (diagnosis)
 //!
@@ -50,16 +54,48 @@
 //!   of robot time), saturated drives rarer (≤ 1%). (Ticks with no push counted still carry
 //!   4-28% of the turn at 0.1-0.75°/s: contacts the classification does not count as pushes,
 //!   such as align turning against the face.);
-//! - **where the time goes instead.** Touching another robot (queued behind it on a face: all
-//!   slide the same way): 2%, 17%, 24% of robot time with 2, 3, 4 robots. And recovery: alone a
-//!   robot spends 76% of its program time in push-track (align included), with 2-4 robots
-//!   47-49%; the rest goes to spins (27-33%), grazes (9-16%) and sonar searches (9-10%; none
-//!   alone), because the others move the couch while a robot goes round a corner or backs off.
-//!   Each extra robot's push time is paid for with everybody's recovery time.
+//! - **where the time goes instead.** Touching another robot: 2%, 17%, 24% of robot time with
+//!   2, 3, 4 robots (15% and 22% re-measured with 3 and 4). And recovery: alone a robot spends
+//!   76% of its program time in push-track (align included), with 2-4 robots 47-49%; the rest
+//!   goes to spins (27-33%), grazes (9-16%) and sonar searches (9-10%; none alone), because the
+//!   others move the couch while a robot goes round a corner or backs off. Each extra robot's
+//!   push time is paid for with everybody's recovery time;
+//! - **robots meeting robots** (re-measured on 0f7fa5a; the runs print failed aligns, the
+//!   program's [`AsyncStep::Unaligned`], and how many ended touching another robot;
+//!   `ASYNC_WHERE=100` prints every second where each robot is on the couch's outline). A
+//!   push-track whose align cannot square up ends as a contact break: 0.3, 1.9, 7.5, 13.4 times
+//!   a run with 1, 2, 3, 4 robots, taking 3%, 5%, 18%, 22% of program time (about 20 s each:
+//!   align's four rotations times five reacquires). With one robot none of them touches another
+//!   robot; with 3 and 4 robots 4.8 and 10.1 a run do: a spin's or a sonar search's approach
+//!   met a robot standing at the couch, and a round rim never closes both front switches (the
+//!   ±15° pair is 40 mm off the line of centres, where two 152 mm rims are 10 mm apart, more
+//!   than the 7.8 mm travel). Traced (seed 2, 4 robots), two such pairs aligned on each other
+//!   for 30 s each while the couch stood still (35-80 s);
+//! - **one pusher is slower among more robots**: while exactly one robot pushes the goal's way
+//!   the couch turns at 3.03°/s alone, 2.61 with 2 robots, 2.65 with 3, 2.03 with 4
+//!   (re-measured). Not tested, but the likely cause: the others stand at the couch while
+//!   they align, turn or wait for their sonar, their drives holding position with up to
+//!   180 N, and the turning couch runs into them as into posts.
 //!
-//! A weakness seen on the way: the sonar search can latch onto a robot that stands still. A
-//! servo change (an anti-windup of the reference, tried and reverted) shifted the halted-robot
-//! runs chaotically and the other robot then carried on in only 16/20; traced (seed 8,
+//! Changes tried against that (seeds 0-9, 300 s, rate with 1, 2, 3, 4 robots, against 1.64,
+//! 1.58, 1.48, 1.04 unchanged); none made 3 or 4 robots faster than 2, so none was kept:
+//!
+//! - align giving up sooner (2 rotations, 1 reacquire): 1.30, 1.52, 1.28, 1.23; with 1
+//!   reacquire only: 1.34, 1.42, 1.28, 0.88; align cut off after 6 s: 1.10, 1.32, 1.12, 1.26.
+//!   Squaring up to the couch itself often takes that long (alone, failed aligns rose from
+//!   0.3 to 3-4 a run), and every failure is a spin that lands on robots again;
+//! - after a failed align, back off 150 mm and wait 3 s, then push-track again instead of
+//!   spinning: 1.64, 1.58, 1.38, 1.08 (failed aligns 41% and 51% of program time with 3 and 4:
+//!   two robots aligning on each other back off, wait and meet again); back off and turn 45°
+//!   toward the object's side instead: 1.64, 1.49, 1.32, 1.13;
+//! - idea (b), queueing on a face: a push ends when a switch 40° or more toward the slide side
+//!   stays pressed (a robot ahead in the path), and the robot squares up, stands off 60 mm and
+//!   waits 2 s: 1.64, 1.51, 1.38, 1.02, with only 0.8-2.5 such blocks a run: robots catching
+//!   up with each other *while pushing* is not where the time goes.
+//!
+//! A weakness seen on the way: the sonar search can latch onto a robot that stands still. The
+//! servo's anti-windup of the reference (restored on 0f7fa5a) shifted the halted-robot runs
+//! chaotically and the other robot then carried on in only 16/20; traced (seed 8,
 //! `ASYNC_HALT=60 ASYNC_TRACE=1`), it found the halted robot by sonar, pushed it for 2 s,
 //! slid off (contact break), spun into nothing and searched again, for 300 s.
 
@@ -102,6 +138,10 @@ struct Run {
     spins_missed: u32,
     inside_cone: u32,
     seeks: u32,
+    /// Push-tracks whose align found no face to square up to.
+    unaligned: u32,
+    /// Those of them that ended touching another robot.
+    unaligned_on_robot: u32,
     /// Clockwise rotation at the mark time, degrees.
     at_mark: Option<f64>,
     /// Where the robots' time went and which pushes turned the couch.
@@ -132,8 +172,9 @@ struct Traffic {
     ticks_by_pushers: [u32; MAX_ROBOTS + 1],
     /// Clockwise turn made during those ticks, degrees.
     turn_by_pushers: [f64; MAX_ROBOTS + 1],
-    /// Robot-seconds spent in push-track (align included), spin, graze and sonar search.
-    phase_secs: [f64; 4],
+    /// Robot-seconds spent in push-track (align included), spin, graze, sonar search, and
+    /// push-tracks whose align failed.
+    phase_secs: [f64; 5],
 }
 
 /// A forward drive force above this, N, with a bumper closed, counts as a push.
@@ -160,8 +201,9 @@ impl Traffic {
     }
 
     /// One control tick: classifies every robot and books the couch's clockwise turn `cw_step`
-    /// (degrees) under the number pushing the goal's way.
-    fn tick(&mut self, run: &Runner, couch: BodyId, ids: &[RobotId], cw_step: f64) {
+    /// (degrees) under the number pushing the goal's way. Returns each robot's class as a
+    /// letter (T touching a robot, S saturated, P pushing the goal's way, A against it, F free).
+    fn tick(&mut self, run: &Runner, couch: BodyId, ids: &[RobotId], cw_step: f64) -> Vec<char> {
         let w = run.world();
         let centre = w.pose(couch).unwrap();
         let poses: Vec<Pose> = ids
@@ -169,6 +211,7 @@ impl Traffic {
             .map(|&id| w.pose(run.body(id).unwrap()).unwrap())
             .collect();
         let mut pushers = 0;
+        let mut classes = Vec::with_capacity(ids.len());
         for (i, &id) in ids.iter().enumerate() {
             self.robot_ticks += 1;
             let p = poses[i];
@@ -179,10 +222,12 @@ impl Traffic {
             let mut bus = w.robot_bus(run.body(id).unwrap()).unwrap();
             let motor = bus.motor(Axis::Translation);
             let touching = !bus.read_bumpers().unwrap().is_empty();
-            if near_robot {
+            classes.push(if near_robot {
                 self.touching_robot += 1;
+                'T'
             } else if motor.saturated {
                 self.saturated += 1;
+                'S'
             } else if touching && motor.effort > PUSH_N {
                 // Torque about the couch's centre of a force along the heading: clockwise < 0.
                 let (rx, ry) = (p.x - centre.x, p.y - centre.y);
@@ -190,16 +235,20 @@ impl Traffic {
                 if torque < 0.0 {
                     self.pushing_with += 1;
                     pushers += 1;
+                    'P'
                 } else {
                     self.pushing_against += 1;
+                    'A'
                 }
             } else {
                 self.free += 1;
-            }
+                'F'
+            });
         }
         let k = pushers.min(MAX_ROBOTS);
         self.ticks_by_pushers[k] += 1;
         self.turn_by_pushers[k] += cw_step;
+        classes
     }
 
     fn print(&self, label: &str) {
@@ -215,11 +264,12 @@ impl Traffic {
         let secs: f64 = self.phase_secs.iter().sum();
         let g = |x: f64| 100.0 * x / secs.max(1e-9);
         println!(
-            "{label}: program time {:.0}% push-track (align included), {:.0}% spin, {:.0}% graze, {:.0}% sonar search",
+            "{label}: program time {:.0}% push-track (align included), {:.0}% spin, {:.0}% graze, {:.0}% sonar search, {:.0}% failed aligns",
             g(self.phase_secs[0]),
             g(self.phase_secs[1]),
             g(self.phase_secs[2]),
-            g(self.phase_secs[3])
+            g(self.phase_secs[3]),
+            g(self.phase_secs[4])
         );
         let total: f64 = self.turn_by_pushers.iter().sum();
         let ticks: u32 = self.ticks_by_pushers.iter().sum();
@@ -343,7 +393,10 @@ fn reorient(
 ) -> Run {
     let (mut run, couch, ids, mass) = scene(seed, robots);
     let log = Rc::new(Cell::new(Run::default()));
+    // Each robot's Traffic class at the last tick, for the steps to see.
+    let class_now = Rc::new(Cell::new(['F'; MAX_ROBOTS]));
     for (i, &id) in ids.iter().enumerate() {
+        let class_now = class_now.clone();
         let params = params(seed, i);
         let log = log.clone();
         let halt_at = if i == 0 { halt.0 } else { None };
@@ -358,6 +411,7 @@ fn reorient(
                     AsyncStep::Spun(_) => 1,
                     AsyncStep::Grazed(_) => 2,
                     AsyncStep::Sought(_) => 3,
+                    AsyncStep::Unaligned => 4,
                 };
                 l.traffic.phase_secs[phase] += now.since(last).0 as f64;
                 if std::env::var("ASYNC_TRACE").is_ok() {
@@ -377,6 +431,12 @@ fn reorient(
                     AsyncStep::Spun(true) => {}
                     AsyncStep::InsideCone => l.inside_cone += 1,
                     AsyncStep::Sought(_) => l.seeks += 1,
+                    AsyncStep::Unaligned => {
+                        l.unaligned += 1;
+                        if class_now.get()[i] == 'T' {
+                            l.unaligned_on_robot += 1;
+                        }
+                    }
                 }
                 log.set(l);
             });
@@ -398,10 +458,18 @@ fn reorient(
     };
     let mut furthest = 0.0f64;
     let mut last_cw = 0.0;
+    // ASYNC_WHERE=k: every k control ticks, where each robot is on the couch (diagnosis).
+    let where_every: u64 = std::env::var("ASYNC_WHERE").map_or(0, |s| s.parse().unwrap());
     while run.world().time() < limit {
         run.tick().unwrap();
         let cw = -run.world().turned(couch).unwrap().to_degrees();
-        out.traffic.tick(&run, couch, &ids, cw - last_cw);
+        let classes = out.traffic.tick(&run, couch, &ids, cw - last_cw);
+        let mut now = ['F'; MAX_ROBOTS];
+        now[..classes.len()].copy_from_slice(&classes);
+        class_now.set(now);
+        if where_every > 0 && run.ticks() % where_every == 0 {
+            print_where(&run, couch, &ids, &classes, cw);
+        }
         last_cw = cw;
         furthest = furthest.max(cw);
         out.back = out.back.max(furthest - cw);
@@ -426,6 +494,8 @@ fn reorient(
         spins_missed: l.spins_missed,
         inside_cone: l.inside_cone,
         seeks: l.seeks,
+        unaligned: l.unaligned,
+        unaligned_on_robot: l.unaligned_on_robot,
         traffic: Traffic {
             phase_secs: l.traffic.phase_secs,
             ..out.traffic
@@ -434,13 +504,46 @@ fn reorient(
     }
 }
 
+/// Prints (under `ASYNC_WHERE=k`, every k control ticks) where every robot is on the couch's
+/// outline: its face in clockwise order from the one at −y (B, L, T, R), the fraction along it
+/// in the sliding direction (0 where a robot enters it, 1 at the corner it leaves by), its gap
+/// to the face in mm, and its [`Traffic`] class.
+fn print_where(run: &Runner, couch: BodyId, ids: &[RobotId], classes: &[char], cw: f64) {
+    let w = run.world();
+    let c = w.pose(couch).unwrap();
+    let [a, b] = COUCH_SIZE;
+    let (ha, hb) = (a / 2.0, b / 2.0);
+    let mut line = format!("WHERE {:6.1}s {cw:7.1}°", w.time());
+    for (i, &id) in ids.iter().enumerate() {
+        let p = w.pose(run.body(id).unwrap()).unwrap();
+        let (s, co) = c.theta.sin_cos();
+        let (dx, dy) = (p.x - c.x, p.y - c.y);
+        let (x, y) = (co * dx + s * dy, -s * dx + co * dy);
+        let (ox, oy) = (x.abs() - ha, y.abs() - hb);
+        let (face, along) = if oy > ox {
+            if y < 0.0 {
+                ('B', (ha - x) / a)
+            } else {
+                ('T', (x + ha) / a)
+            }
+        } else if x < 0.0 {
+            ('L', (y + hb) / b)
+        } else {
+            ('R', (hb - y) / b)
+        };
+        let gap = (ox.max(oy) - R) * 1000.0;
+        line += &format!("  {i}:{face}{along:4.2}/{gap:3.0}{}", classes[i]);
+    }
+    println!("{line}");
+}
+
 /// The traffic accounting the rate test prints books every tick and every degree once: per run,
 /// the robots' classes partition robot time, the ticks binned by pushers are the run's ticks,
 /// and the turn binned by pushers is the couch's turn. By default one seed, 60 s, 1-4 robots
 /// (a few seconds); it is also the diagnosis of where the time goes (by hand, e.g.
 /// `ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test -p mobot-circuits --test async_online traffic
 /// -- --nocapture`; `ASYNC_HALT=60` halts robot 0, `ASYNC_ROBOTS=2` caps the count,
-/// `ASYNC_TRACE=1` traces).
+/// `ASYNC_TRACE=1` traces, `ASYNC_WHERE=100` prints where the robots are every second).
 #[test]
 fn traffic_by_robot_count() {
     let seeds = std::env::var("ASYNC_SEEDS").unwrap_or_else(|_| "0..1".into());
@@ -462,8 +565,17 @@ fn traffic_by_robot_count() {
             let classes =
                 u.touching_robot + u.saturated + u.pushing_with + u.pushing_against + u.free;
             let booked: f64 = u.turn_by_pushers.iter().sum();
-            assert_eq!(u.robot_ticks, ticks * robots as u32, "seed {}: robot ticks", r.seed);
-            assert_eq!(classes, u.robot_ticks, "seed {}: classes partition robot time", r.seed);
+            assert_eq!(
+                u.robot_ticks,
+                ticks * robots as u32,
+                "seed {}: robot ticks",
+                r.seed
+            );
+            assert_eq!(
+                classes, u.robot_ticks,
+                "seed {}: classes partition robot time",
+                r.seed
+            );
             assert!(
                 (booked - r.turned).abs() < 1e-6 * r.turned.abs().max(1.0),
                 "seed {}: {booked}° booked, {}° turned",
@@ -483,7 +595,7 @@ fn traffic_by_robot_count() {
 
 fn print(r: &Run) {
     println!(
-        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {}",
+        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {} unaligned {} ({} on a robot)",
         r.seed,
         r.robots,
         r.mass,
@@ -497,7 +609,9 @@ fn print(r: &Run) {
         r.grazes_missed,
         r.spins_missed,
         r.inside_cone,
-        r.seeks
+        r.seeks,
+        r.unaligned,
+        r.unaligned_on_robot
     );
 }
 

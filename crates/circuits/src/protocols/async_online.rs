@@ -74,16 +74,23 @@
 //!
 //! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
 //! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
-//! clockwise in 20/20 runs (mean 645 s, at most 896 s; the largest turn back in any run 56°);
-//! without the repeated graze 17/20 (seeds 0 and 4 spent 1200 s in the alternation above, with
-//! 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in 20/20.
-//! Three and four robots turn it the same way but **not faster**: 1.39 and 1.32°/s against two
-//! robots' 1.69°/s and one robot's 1.64°/s (seeds 0-9, 300 s); section 7's "perhaps at a faster
-//! rate" is not reproduced. Not because one robot already pushes the couch at full speed (two
-//! pushing at once turn it ~40% faster than one), but because the time with at least one robot
-//! pushing stays at 44-51% with 2-4 robots (39% alone): the robots queue behind each other on
-//! a face and spend the rest spinning, grazing and searching for a couch the others have moved
-//! (the diagnosis in tests/async_online.rs).
+//! clockwise in 20/20 runs (mean 671 s, at most 852 s; the largest turn back in any run 39°;
+//! re-measured with the servo's anti-windup restored); without the repeated graze 17/20 (seeds
+//! 0 and 4 spent 1200 s in the alternation above, with 182 and 167 impediments); with one of
+//! the two halted at 60 s the other turned it on in 20/20 before that servo change, 16/20 with
+//! it.
+//! Three and four robots turn it the same way but **not faster**: re-measured with the servo's
+//! anti-windup restored (seeds 0-9, 300 s), 1 robot 1.64°/s, 2 robots 1.58, 3 robots 1.48, 4
+//! robots 1.04; section 7's "perhaps at a faster rate" is not reproduced. Not because one robot
+//! already pushes the couch at full speed (two pushing at once turn it ~45% faster than one),
+//! but because the time with at least one robot pushing stays at 43-47% with 2-4 robots (39%
+//! alone). The largest loss that grows with the count is robots meeting robots: a spin or a
+//! sonar search that lands on another robot, whose round rim align cannot square up to
+//! ([`AsyncStep::Unaligned`]: 0.3, 1.9, 7.5, 13.4 failed aligns per run with 1-4 robots, three
+//! quarters of them with 3-4 robots ending touching another robot, 18-22% of program time with
+//! 3-4). Failing those aligns sooner, or backing away and trying again instead of spinning, or
+//! standing off behind a robot met on the face, did not make more robots faster (the figures
+//! in tests/async_online.rs), so none of them is here.
 //!
 //! # Stopping
 //!
@@ -206,6 +213,10 @@ pub enum AsyncStep {
     Tracked(Tracked),
     /// A push-track was ended by the friction-cone sensor.
     InsideCone,
+    /// A push-track found no face to push: its align could not square up to what it touched
+    /// (another robot: a disc never closes both front switches; or a corner) or found nothing
+    /// within reach. It ends as a contact break, and the robot spins.
+    Unaligned,
     /// A spin ended; whether it reacquired contact.
     Spun(bool),
     /// A graze ended so.
@@ -233,11 +244,11 @@ pub async fn async_online_observed<B: Bus>(
     loop {
         // 1. (push-track) until contact break or impediment
         let pushed = push_track_sensing(r, p, &mut rng).await?;
-        on_step(
-            pushed
-                .ended
-                .map_or(AsyncStep::InsideCone, AsyncStep::Tracked),
-        );
+        on_step(match pushed.ended {
+            _ if !pushed.aligned => AsyncStep::Unaligned,
+            Some(tracked) => AsyncStep::Tracked(tracked),
+            None => AsyncStep::InsideCone,
+        });
         match pushed.ended {
             // 2. if contact break then (spin)
             Some(Tracked::ContactBreak) => {
@@ -349,6 +360,9 @@ pub struct Pushed {
     /// The heading's angle off the face normal toward the slide side when the push ended, from
     /// the last bumper reading on the face (at least the push-track's angle), degrees.
     pub off_normal: f32,
+    /// Whether align squared the robot up to a face (`false`: it ended as a contact break
+    /// before pushing).
+    pub aligned: bool,
 }
 
 /// `(push-track)` (= `(align)` ; `(prim-push)` at an angle to the face, as
@@ -364,6 +378,7 @@ pub async fn push_track_sensing<B: Bus>(
     let not_found = Pushed {
         ended: Some(Tracked::ContactBreak),
         off_normal: t.angle,
+        aligned: false,
     };
     // (align): face the face, square.
     if align(r, &t.align, rng).await? == Aligned::Failed {
@@ -410,7 +425,11 @@ pub async fn push_track_sensing<B: Bus>(
         Outcome::Until(_) => None,
         _ => Some(Tracked::Impediment),
     };
-    Ok(Pushed { ended, off_normal })
+    Ok(Pushed {
+        ended,
+        off_normal,
+        aligned: true,
+    })
 }
 
 /// Finds the object again by sonar: stands still until every unit has pinged, turns to one of
