@@ -91,7 +91,10 @@
 //! - idea (b), queueing on a face: a push ends when a switch 40° or more toward the slide side
 //!   stays pressed (a robot ahead in the path), and the robot squares up, stands off 60 mm and
 //!   waits 2 s: 1.64, 1.51, 1.38, 1.02, with only 0.8-2.5 such blocks a run: robots catching
-//!   up with each other *while pushing* is not where the time goes.
+//!   up with each other *while pushing* is not where the time goes;
+//! - idea (c), quicker recovery: the spin's approach at 200 mm/s and its turns at 120°/s, the
+//!   graze at 200 mm/s and 120°/s: 1.59, 1.31, 1.23, 1.13 (more robots touching robots: 10%,
+//!   25%, 27% of robot time with 2, 3, 4).
 //!
 //! A weakness seen on the way: the sonar search can latch onto a robot that stands still. The
 //! servo's anti-windup of the reference (restored on 0f7fa5a) shifted the halted-robot runs

@@ -88,9 +88,9 @@
 //! sonar search that lands on another robot, whose round rim align cannot square up to
 //! ([`AsyncStep::Unaligned`]: 0.3, 1.9, 7.5, 13.4 failed aligns per run with 1-4 robots, three
 //! quarters of them with 3-4 robots ending touching another robot, 18-22% of program time with
-//! 3-4). Failing those aligns sooner, or backing away and trying again instead of spinning, or
-//! standing off behind a robot met on the face, did not make more robots faster (the figures
-//! in tests/async_online.rs), so none of them is here.
+//! 3-4). Failing those aligns sooner, backing away and trying again instead of spinning,
+//! standing off behind a robot met on the face, or quicker spins and grazes did not make more
+//! robots faster (the figures in tests/async_online.rs), so none of them is here.
 //!
 //! # Stopping
 //!
