@@ -8,24 +8,25 @@
 //! and two diameters from each other), facing the face within ±5°. Every robot runs the same
 //! `async_online` program with default parameters and its own seed; nothing else.
 //!
-//! Measured (2026-12-12, seeds 0-19, deterministic; floor friction with the exact stick; 15
-//! minutes of wall time for the file with `--test-threads 1` on two cores shared with four
-//! other builds, about 6 minutes on a quiet machine):
+//! Measured (2026-12-12, seeds 0-19, deterministic; floor friction with the exact stick; about
+//! 3 minutes of wall time for the file on a quiet two-core machine, 166 s at 9dd79ef; 15 with
+//! `--test-threads 1` on two cores shared with four other builds):
 //!
-//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-852 s (mean
-//!   671 s, 1.61°/s; re-measured on 0f7fa5a; before the servo change 350-896 s, mean 645 s);
-//!   the largest turn back (counter-clockwise from the furthest point reached) in any run was
-//!   39° (56° before). Without the protocol's repeated graze, 17/20 (mean 686 s; before);
-//! - rate against the robot count (seeds 0-9, 300 s; re-measured on 0f7fa5a, the servo's
-//!   anti-windup restored, which shifts every run chaotically): 2 robots 1.58°/s (per seed
-//!   1.03-2.01), 3 robots 1.48°/s (0.93-1.93, −6%), 4 robots 1.04°/s (0.63-1.69, −34%); one
-//!   robot alone 1.64°/s (1.45-1.75). (Before the servo change: 1.69, 1.39, 1.32, 1.64.) More
-//!   robots are **not** faster here, so the test asserts only that they turn it the same way.
-//!   Impediments per run 4.3, 6.9, 16.8; grazes 8.0, 14.3, 34.3; missed spins 4.0, 6.2, 6.7;
-//!   failed aligns 1.9, 7.5, 13.4 (2, 3, 4 robots);
-//! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 93-600°
-//!   in the next 300 s (mean 336°, 1.12°/s). Remeasured with the servo's anti-windup restored
-//!   and the extended-surface search (below): 20/20, by 111-487° (mean 324°, 1.08°/s).
+//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-885 s (mean
+//!   643 s, 1.68°/s; on main after the servo's anti-windup and the extended-surface search;
+//!   with the anti-windup and the first search 350-852 s, mean 671 s; before both 350-896 s,
+//!   mean 645 s); the largest turn back (counter-clockwise from the furthest point reached) in
+//!   any run was 39° (56° before both). Without the protocol's repeated graze, 17/20 (mean
+//!   686 s; measured before both);
+//! - rate against the robot count (seeds 0-9, 300 s; the same main): 2 robots 1.61°/s (per
+//!   seed 1.34-1.88), 3 robots 1.39°/s (1.03-1.72, −14%), 4 robots 1.08°/s (0.50-1.64, −33%);
+//!   one robot alone 1.64°/s (1.45-1.75). With the anti-windup and the first search: 1.58,
+//!   1.48, 1.04; before both: 1.69, 1.39, 1.32, 1.64 alone. More robots are **not** faster
+//!   here, so the test asserts only that they turn it the same way. Impediments per run 3.9,
+//!   4.4, 16.6; grazes 6.5, 11.3, 33.1; missed spins 3.8, 6.1, 6.6 (2, 3, 4 robots);
+//! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 111-487°
+//!   in the next 300 s (mean 324°, 1.08°/s); before the anti-windup, with the first search,
+//!   20/20 by 93-600° (mean 336°); with the anti-windup and the first search 16/20 (below).
 //!
 //! # Why more robots are not faster (diagnosis)
 //!

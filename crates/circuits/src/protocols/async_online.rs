@@ -74,14 +74,14 @@
 //!
 //! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
 //! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
-//! clockwise in 20/20 runs (mean 671 s, at most 852 s; the largest turn back in any run 39°;
-//! re-measured with the servo's anti-windup restored); without the repeated graze 17/20 (seeds
-//! 0 and 4 spent 1200 s in the alternation above, with 182 and 167 impediments); with one of
-//! the two halted at 60 s the other turned it on in 20/20 before that servo change, 16/20 with
-//! it.
-//! Three and four robots turn it the same way but **not faster**: re-measured with the servo's
-//! anti-windup restored (seeds 0-9, 300 s), 1 robot 1.64°/s, 2 robots 1.58, 3 robots 1.48, 4
-//! robots 1.04; section 7's "perhaps at a faster rate" is not reproduced. Not because one robot
+//! clockwise in 20/20 runs (mean 643 s, at most 885 s; the largest turn back in any run 39°;
+//! with the servo's anti-windup and the extended-surface [`seek`](crate::seek)); without the
+//! repeated graze 17/20 (before those two; seeds 0 and 4 spent 1200 s in the alternation above,
+//! with 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in
+//! 20/20 (by 111-487°, mean 324° in 300 s; with the first, nearest-echo search 16/20).
+//! Three and four robots turn it the same way but **not faster** (seeds 0-9, 300 s): 1 robot
+//! 1.64°/s, 2 robots 1.61 (1.34-1.88 by seed), 3 robots 1.39 (1.03-1.72), 4 robots 1.08
+//! (0.50-1.64); section 7's "perhaps at a faster rate" is not reproduced. Not because one robot
 //! already pushes the couch at full speed (two pushing at once turn it ~45% faster than one),
 //! but because the time with at least one robot pushing stays at 43-47% with 2-4 robots (39%
 //! alone). The largest loss that grows with the count is robots meeting robots: a spin or a
