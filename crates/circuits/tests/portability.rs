@@ -18,11 +18,13 @@
 //!   8/20.
 //! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s
 //!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute; asserts at
-//!   least 9/10 clockwise on each model): two TOMMYs 10/10 turned it clockwise, mean 509° (1.70°/s), 2-5
-//!   spins per run finding nothing. Two CAMELs, with `push_track_sensing` (in
+//!   least 9/10 clockwise on each model; on main after the servo's anti-windup and the
+//!   extended-surface seek): two TOMMYs 10/10 turned it clockwise, mean 437° (1.46°/s; 260-574°),
+//!   0-5 spins per run finding nothing. Two CAMELs, with `push_track_sensing` (in
 //!   `protocols/async_online.rs`) making the blade's transformed turn (`turn_to_push`, from
-//!   `pushing_angle`): 10/10 clockwise, mean 98° (0.33°/s), one run 479°, 0-14 spins finding
-//!   nothing (with the ring's turn in place: 8/10, mean 31°, 0.10°/s). ASYNC-ONLINE is so far
+//!   `pushing_angle`): 10/10 clockwise but slowly, mean 68° (0.23°/s; 3-176°: two runs barely
+//!   moved it, 3° and 11°), 6-14 spins finding nothing (before the anti-windup: mean 98°, one run
+//!   479°; with the ring's turn in place: 8/10, mean 31°, 0.10°/s). ASYNC-ONLINE is so far
 //!   only half ported to CAMEL: about ten spins a run still find nothing (a landing with the
 //!   blade's end on the couch's corner loses the face), and the search after a missed spin is
 //!   by sonar, which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its
