@@ -30,7 +30,9 @@
 //!
 //! 2026-12-12, seed 0 (`mobot supermodularity async-online`, 40 samples, TOMMY and LILY in
 //! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**, with 45° reached in 10-30 simulated
-//! seconds in the samples printed while developing.
+//! seconds in the samples printed while developing. Remeasured after the servo's anti-windup
+//! and the extended-surface `seek` (19:28 UTC, the same command): **38/40 = 0.95 [0.83, 0.99]**
+//! (TOMMY 20/20, LILY 18/20), still clear of push-track's 0.74 [0.65, 0.82].
 //!
 //! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60` (16:57 UTC,
 //! with the exact floor stick, the repeated graze and push-track's blade turn), 52/60 = 0.87

@@ -13,6 +13,9 @@
 //! 2Mθ's 18/40 [0.31, 0.60] on the very same configurations: every sample 2Mθ passed the
 //! communicating pair passed too, and 9 more. It sent 48-106 kbit a run (mean 59 kbit). The
 //! intervals overlap at 40 samples, so the order between the two is suggested, not shown.
+//! Remeasured after the servo's anti-windup and 2Mθ's 150 mm step (19:28 UTC, the same
+//! command): **29/40 = 0.73 [0.57, 0.84]** (TOMMY 16/20, LILY 13/20) against 2Mθ's 19/40
+//! [0.33, 0.63]; the intervals still overlap.
 
 use crate::model::Model;
 use crate::spaces::Trial;
