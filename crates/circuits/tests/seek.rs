@@ -35,19 +35,7 @@ enum Touched {
 
 /// The search as ASYNC-ONLINE runs it (its defaults).
 fn protocol_search() -> SeekParams {
-    let p = AsyncOnlineParams::default();
-    SeekParams {
-        wait: p.seek_wait,
-        scans: p.seek_scans,
-        beam: p.seek_beam,
-        extent: p.seek_extent,
-        join: p.seek_join,
-        bump: p.seek_bump,
-        spread: p.seek_spread,
-        reach: p.seek_reach,
-        rotate_vel: p.spin.align.rotate_vel * 2.0,
-        align: p.spin.align,
-    }
+    AsyncOnlineParams::default().search()
 }
 
 /// The first version: one stop, the nearest echoes (no surface is ever extended enough).

@@ -167,6 +167,25 @@ pub struct AsyncOnlineParams {
     pub seed: u64,
 }
 
+impl AsyncOnlineParams {
+    /// The sonar search these settings describe (its turns twice the spin's align speed, its
+    /// approach the spin's align).
+    pub fn search(&self) -> SeekParams {
+        SeekParams {
+            wait: self.seek_wait,
+            scans: self.seek_scans,
+            beam: self.seek_beam,
+            extent: self.seek_extent,
+            join: self.seek_join,
+            bump: self.seek_bump,
+            spread: self.seek_spread,
+            reach: self.seek_reach,
+            rotate_vel: self.spin.align.rotate_vel * 2.0,
+            align: self.spin.align,
+        }
+    }
+}
+
 impl Default for AsyncOnlineParams {
     fn default() -> Self {
         // Quicker than the circuits' defaults: no centring sweep in align (the push-track
@@ -365,19 +384,7 @@ async fn spin_round<B: Bus>(
         if found {
             break;
         }
-        let search = SeekParams {
-            wait: p.seek_wait,
-            scans: p.seek_scans,
-            beam: p.seek_beam,
-            extent: p.seek_extent,
-            join: p.seek_join,
-            bump: p.seek_bump,
-            spread: p.seek_spread,
-            reach: p.seek_reach,
-            rotate_vel: p.spin.align.rotate_vel * 2.0,
-            align: p.spin.align,
-        };
-        found = seek(r, &search, rng).await?;
+        found = seek(r, &p.search(), rng).await?;
         on_step(AsyncStep::Sought(found));
     }
     Ok(())
