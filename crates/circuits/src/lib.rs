@@ -68,9 +68,7 @@ pub use protocols::{
 };
 pub use protocols::{Reading, TwoMCommunicatingParams, two_m_communicating};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
-pub use push_track::{
-    PushTrackParams, Slide, Tracked, push_track, pushing_angle, turn_to_push,
-};
+pub use push_track::{PushTrackParams, Slide, Tracked, push_track, pushing_angle, turn_to_push};
 pub use rng::Rng;
 pub use seek::{SeekParams, seek};
 pub use spin::{SpinParams, spin};

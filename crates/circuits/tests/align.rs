@@ -83,7 +83,9 @@ fn align_squares_up_within_the_bumper_bound_in_95_percent_of_approaches() {
         "align, TOMMY, approaches up to ±60° off the normal",
         runs.len(),
         ok,
-        &format!("final |θ| ≤ {bound:.2}° (mean {mean:.2}°); {reacquired} needed a random reacquire"),
+        &format!(
+            "final |θ| ≤ {bound:.2}° (mean {mean:.2}°); {reacquired} needed a random reacquire"
+        ),
         "Figure 8: align terminates with both front switches compressed",
     );
     assert!(ok * 100 >= 95 * runs.len(), "{ok}/{} aligned", runs.len());

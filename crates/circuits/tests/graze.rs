@@ -195,7 +195,9 @@ fn near_the_end_of_the_face_graze_detects_it_passed_the_end() {
         "graze near the end of the face",
         seeds as usize,
         by_sonar as usize,
-        &format!("end seen by sonar before the distance limit ({by_limit}/{seeds} at the limit without sonar)"),
+        &format!(
+            "end seen by sonar before the distance limit ({by_limit}/{seeds} at the limit without sonar)"
+        ),
         "section 5.2: graze detects by sonar that it passed the end of the face",
     );
     assert!(by_sonar * 100 >= 95 * seeds, "{by_sonar}/{seeds}");

@@ -349,7 +349,10 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
             &format!("portability: ASYNC-ONLINE on two {}s, 300 s", spec.model),
             runs.len(),
             clockwise,
-            &format!("turned the couch clockwise; mean {mean:.0}° ({:.2}°/s)", mean / limit),
+            &format!(
+                "turned the couch clockwise; mean {mean:.0}° ({:.2}°/s)",
+                mean / limit
+            ),
             "section 7: the same protocol on every robot (CAMEL's push-track transformed for its blade)",
         );
         assert!(

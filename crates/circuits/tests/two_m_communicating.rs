@@ -155,7 +155,10 @@ fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
         "2M communicating (footnote 2) on 2Mθ's scenes",
         n,
         b,
-        &format!("2Mθ's bounds; {} bits a run on average (2Mθ on the same seeds: {a}/{n}, 0 bits)", bits / n as u64),
+        &format!(
+            "2Mθ's bounds; {} bits a run on average (2Mθ on the same seeds: {a}/{n}, 0 bits)",
+            bits / n as u64
+        ),
         "footnote 2: the robots could exchange sensed torques instead of using task dynamics",
     );
     assert!(

@@ -55,7 +55,11 @@ fn a_few_walls_close_exactly_their_switches() {
 fn a_crowd_of_walls_closes_exactly_their_switches() {
     let n = RobotSpec::tommy().switches.len();
     let all: Vec<usize> = (0..n).collect();
-    assert_eq!(mask_with_walls_at(&all), bits(&all), "a wall at every switch");
+    assert_eq!(
+        mask_with_walls_at(&all),
+        bits(&all),
+        "a wall at every switch"
+    );
     let all_but_3: Vec<usize> = (0..n).filter(|&k| k != 3).collect();
     assert_eq!(
         mask_with_walls_at(&all_but_3),

@@ -29,7 +29,8 @@ pub(crate) enum Value {
 }
 
 /// A running circuit.
-pub(crate) type CircuitFuture = Pin<Box<dyn Future<Output = Result<Value, MotionError<Infallible>>>>>;
+pub(crate) type CircuitFuture =
+    Pin<Box<dyn Future<Output = Result<Value, MotionError<Infallible>>>>>;
 
 /// A circuit asked for by a program.
 pub(crate) struct CircuitReq {
@@ -72,7 +73,11 @@ fn variant(v: &impl std::fmt::Debug) -> Value {
 /// Checks a circuit's name at the call.
 pub(crate) fn check_name(py: Python<'_>, name: &str) -> PyResult<()> {
     if !NAMES.contains(&name) {
-        return Err(invalid(py, "name", format!("unknown circuit {name:?} (known: {})", NAMES.join(", "))));
+        return Err(invalid(
+            py,
+            "name",
+            format!("unknown circuit {name:?} (known: {})", NAMES.join(", ")),
+        ));
     }
     Ok(())
 }
@@ -100,14 +105,20 @@ pub(crate) fn start(w: &WorldCore, req: &CircuitReq) -> CircuitFuture {
     match req.params {
         Params::Align(p) => Box::pin(async move {
             let mut rng = Rng::new(seed);
-            mobot_circuits::align(&*core, &p, &mut rng).await.map(|a| variant(&a))
+            mobot_circuits::align(&*core, &p, &mut rng)
+                .await
+                .map(|a| variant(&a))
         }),
         Params::PushTrack(p) => Box::pin(async move {
             let mut rng = Rng::new(seed);
-            mobot_circuits::push_track(&*core, &p, &mut rng).await.map(|t| variant(&t))
+            mobot_circuits::push_track(&*core, &p, &mut rng)
+                .await
+                .map(|t| variant(&t))
         }),
         Params::Spin(p) => Box::pin(async move {
-            mobot_circuits::spin(&*core, slid, &p).await.map(Value::Bool)
+            mobot_circuits::spin(&*core, slid, &p)
+                .await
+                .map(Value::Bool)
         }),
         Params::Graze(p) => Box::pin(async move {
             mobot_circuits::graze(&*core, slid, from_normal, &p)
@@ -121,10 +132,15 @@ pub(crate) fn start(w: &WorldCore, req: &CircuitReq) -> CircuitFuture {
         }),
         Params::Steer(p) => Box::pin(async move {
             // Checked at the call.
-            let path = Path::new(&path).map_err(|_| MotionError::AxisBusy(mobot_core::bus::Axis::Translation))?;
+            let path = Path::new(&path)
+                .map_err(|_| MotionError::AxisBusy(mobot_core::bus::Axis::Translation))?;
             mobot_circuits::steer(&*core, &path, &p).await.map(|s| {
                 Value::Steered(
-                    [f64::from(s.pose.x.0), f64::from(s.pose.y.0), f64::from(s.pose.heading.0)],
+                    [
+                        f64::from(s.pose.x.0),
+                        f64::from(s.pose.y.0),
+                        f64::from(s.pose.heading.0),
+                    ],
                     f64::from(s.max_cross),
                 )
             })

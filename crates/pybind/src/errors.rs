@@ -28,7 +28,11 @@ impl ErrorClass {
     }
 
     /// An instance made from `args`, as a `PyErr` to raise.
-    pub(crate) fn err<'py, A: pyo3::call::PyCallArgs<'py>>(&self, py: Python<'py>, args: A) -> PyErr {
+    pub(crate) fn err<'py, A: pyo3::call::PyCallArgs<'py>>(
+        &self,
+        py: Python<'py>,
+        args: A,
+    ) -> PyErr {
         match self.get(py).and_then(|t| t.call1(args)) {
             Ok(e) => PyErr::from_value(e),
             Err(e) => e,
@@ -48,7 +52,10 @@ pub(crate) static CANCELLED: ErrorClass = ErrorClass::new("Cancelled");
 /// `InvalidArgument` (a `ValueError`) naming `argument`.
 pub(crate) fn invalid(py: Python<'_>, argument: &str, message: impl Into<String>) -> PyErr {
     let message = message.into();
-    INVALID_ARGUMENT.err(py, (format!("`{argument}`: {message}"), argument.to_string()))
+    INVALID_ARGUMENT.err(
+        py,
+        (format!("`{argument}`: {message}"), argument.to_string()),
+    )
 }
 
 /// A core argument error as `InvalidArgument`.

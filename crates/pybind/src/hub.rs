@@ -147,7 +147,11 @@ pub(crate) fn tolerating() -> bool {
 pub(crate) fn tolerate_step(enter: bool) {
     TOLERATE.with(|t| {
         let v = t.get();
-        t.set(if enter { v.saturating_add(1) } else { v.saturating_sub(1) });
+        t.set(if enter {
+            v.saturating_add(1)
+        } else {
+            v.saturating_sub(1)
+        });
     });
 }
 

@@ -24,7 +24,10 @@ use pyo3::prelude::*;
 /// The names of the built-in scenarios (`World.scenario(name)`), in a fixed order.
 #[pyfunction]
 fn scenarios() -> Vec<&'static str> {
-    mobot_sim::builtin::builtins().iter().map(|b| b.name).collect()
+    mobot_sim::builtin::builtins()
+        .iter()
+        .map(|b| b.name)
+        .collect()
 }
 
 /// The seed of item `index` of a run seeded with `seed` (`mobot.sample_seeds`): the derivation
@@ -38,7 +41,11 @@ fn _derive_seed(seed: u64, index: usize) -> u64 {
 /// (`mobot.protocols.async_online_with(...)` checks at its call).
 #[pyfunction]
 #[pyo3(signature = (name, params = None))]
-fn _check_params(py: Python<'_>, name: &str, params: Option<Bound<'_, pyo3::types::PyDict>>) -> PyResult<()> {
+fn _check_params(
+    py: Python<'_>,
+    name: &str,
+    params: Option<Bound<'_, pyo3::types::PyDict>>,
+) -> PyResult<()> {
     circuits::check_name(py, name)?;
     params::parse(py, name, params.as_ref()).map(|_| ())
 }

@@ -237,7 +237,9 @@ pub(crate) fn finish<'py>(
         }
         Err(MotionError::AxisBusy(axis)) => Err(AXIS_BUSY.err(
             py,
-            (format!("{name}: the {axis:?} axis is already driven by another motion"),),
+            (format!(
+                "{name}: the {axis:?} axis is already driven by another motion"
+            ),),
         )),
         Err(MotionError::Arg(a)) => Err(arg_error(py, &a)),
         Err(MotionError::Bus(never)) => match never {},

@@ -9,8 +9,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use mobot_circuits::{
-    AlignParams, AsyncOnlineParams, GrazeParams, PushParams, PushTrackParams, PusherParams,
-    Slide, SpinParams, SteerParams, TwoMThetaParams,
+    AlignParams, AsyncOnlineParams, GrazeParams, PushParams, PushTrackParams, PusherParams, Slide,
+    SpinParams, SteerParams, TwoMThetaParams,
 };
 
 use crate::errors::invalid;
@@ -30,7 +30,11 @@ pub(crate) enum Params {
 }
 
 /// The settings of circuit `name` (as `Robot._circuit` names it): its defaults, then `kwargs`.
-pub(crate) fn parse(py: Python<'_>, name: &str, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Params> {
+pub(crate) fn parse(
+    py: Python<'_>,
+    name: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Params> {
     let mut f = Fields::new(py, name, String::new(), kwargs)?;
     let params = match name {
         "align" => Params::Align(f.with(AlignParams::default(), align)?),
@@ -59,7 +63,12 @@ struct Fields<'py> {
 }
 
 impl<'py> Fields<'py> {
-    fn new(py: Python<'py>, circuit: &str, prefix: String, kwargs: Option<&Bound<'py, PyDict>>) -> PyResult<Self> {
+    fn new(
+        py: Python<'py>,
+        circuit: &str,
+        prefix: String,
+        kwargs: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Self> {
         let mut given = Vec::new();
         if let Some(d) = kwargs {
             for (k, v) in d.iter() {
@@ -78,7 +87,11 @@ impl<'py> Fields<'py> {
         })
     }
 
-    fn with<P>(&mut self, mut p: P, read: fn(&mut Fields<'py>, &mut P) -> PyResult<()>) -> PyResult<P> {
+    fn with<P>(
+        &mut self,
+        mut p: P,
+        read: fn(&mut Fields<'py>, &mut P) -> PyResult<()>,
+    ) -> PyResult<P> {
         read(self, &mut p)?;
         Ok(p)
     }
@@ -92,16 +105,24 @@ impl<'py> Fields<'py> {
 
     /// A length, speed, angle or time: finite and not negative.
     fn num(&mut self, name: &'static str, slot: &mut f32) -> PyResult<()> {
-        let Some((arg, v)) = self.take(name) else { return Ok(()) };
+        let Some((arg, v)) = self.take(name) else {
+            return Ok(());
+        };
         if v.is_instance_of::<pyo3::types::PyBool>() {
             return Err(self.wrong_type(&arg, "a number", &v));
         }
-        let x: f64 = v.extract().map_err(|_| self.wrong_type(&arg, "a number", &v))?;
+        let x: f64 = v
+            .extract()
+            .map_err(|_| self.wrong_type(&arg, "a number", &v))?;
         if !x.is_finite() {
             return Err(invalid(self.py, &arg, format!("must be finite, got {x}")));
         }
         if x < 0.0 {
-            return Err(invalid(self.py, &arg, format!("must be zero or more, got {x}")));
+            return Err(invalid(
+                self.py,
+                &arg,
+                format!("must be zero or more, got {x}"),
+            ));
         }
         *slot = x as f32;
         Ok(())
@@ -124,41 +145,74 @@ impl<'py> Fields<'py> {
     }
 
     fn whole(&mut self, name: &'static str, slot: &mut u64, max: u64) -> PyResult<()> {
-        let Some((arg, v)) = self.take(name) else { return Ok(()) };
+        let Some((arg, v)) = self.take(name) else {
+            return Ok(());
+        };
         if v.is_instance_of::<pyo3::types::PyBool>() {
             return Err(self.wrong_type(&arg, "a whole number", &v));
         }
-        let n: i128 = v.extract().map_err(|_| self.wrong_type(&arg, "a whole number", &v))?;
+        let n: i128 = v
+            .extract()
+            .map_err(|_| self.wrong_type(&arg, "a whole number", &v))?;
         if n < 0 {
-            return Err(invalid(self.py, &arg, format!("must be zero or more, got {n}")));
+            return Err(invalid(
+                self.py,
+                &arg,
+                format!("must be zero or more, got {n}"),
+            ));
         }
         if n > i128::from(max) {
-            return Err(invalid(self.py, &arg, format!("must be at most {max}, got {n}")));
+            return Err(invalid(
+                self.py,
+                &arg,
+                format!("must be at most {max}, got {n}"),
+            ));
         }
         *slot = n as u64;
         Ok(())
     }
 
     fn flag(&mut self, name: &'static str, slot: &mut bool) -> PyResult<()> {
-        let Some((arg, v)) = self.take(name) else { return Ok(()) };
-        *slot = v.extract().map_err(|_| self.wrong_type(&arg, "True or False", &v))?;
+        let Some((arg, v)) = self.take(name) else {
+            return Ok(());
+        };
+        *slot = v
+            .extract()
+            .map_err(|_| self.wrong_type(&arg, "True or False", &v))?;
         Ok(())
     }
 
     fn slide(&mut self, name: &'static str, slot: &mut Slide) -> PyResult<()> {
-        let Some((arg, v)) = self.take(name) else { return Ok(()) };
-        let s: String = v.extract().map_err(|_| self.wrong_type(&arg, "\"left\" or \"right\"", &v))?;
+        let Some((arg, v)) = self.take(name) else {
+            return Ok(());
+        };
+        let s: String = v
+            .extract()
+            .map_err(|_| self.wrong_type(&arg, "\"left\" or \"right\"", &v))?;
         *slot = match s.as_str() {
             "left" => Slide::Left,
             "right" => Slide::Right,
-            other => return Err(invalid(self.py, &arg, format!("must be \"left\" or \"right\", got {other:?}"))),
+            other => {
+                return Err(invalid(
+                    self.py,
+                    &arg,
+                    format!("must be \"left\" or \"right\", got {other:?}"),
+                ));
+            }
         };
         Ok(())
     }
 
     /// A nested `*Params`, given as a dict of its fields.
-    fn nested<P>(&mut self, name: &'static str, slot: &mut P, read: fn(&mut Fields<'py>, &mut P) -> PyResult<()>) -> PyResult<()> {
-        let Some((arg, v)) = self.take(name) else { return Ok(()) };
+    fn nested<P>(
+        &mut self,
+        name: &'static str,
+        slot: &mut P,
+        read: fn(&mut Fields<'py>, &mut P) -> PyResult<()>,
+    ) -> PyResult<()> {
+        let Some((arg, v)) = self.take(name) else {
+            return Ok(());
+        };
         let d = v
             .cast::<PyDict>()
             .map_err(|_| self.wrong_type(&arg, "a dict of its settings", &v))?;
@@ -168,8 +222,15 @@ impl<'py> Fields<'py> {
     }
 
     fn wrong_type(&self, arg: &str, want: &str, got: &Bound<'py, PyAny>) -> PyErr {
-        let ty = got.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-        PyTypeError::new_err(format!("{}: `{arg}` must be {want}, got {ty}", self.circuit))
+        let ty = got
+            .get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_default();
+        PyTypeError::new_err(format!(
+            "{}: `{arg}` must be {want}, got {ty}",
+            self.circuit
+        ))
     }
 
     /// Any keyword not read is unknown.

@@ -41,7 +41,10 @@ impl Robot {
             Reply::Outcome(r) => r,
             Reply::Cancel => Err(crate::errors::cancelled(py)),
             Reply::Value(Err(e)) => Err(e),
-            _ => Err(crate::errors::simulation_error(py, "unexpected answer to a motion")),
+            _ => Err(crate::errors::simulation_error(
+                py,
+                "unexpected answer to a motion",
+            )),
         }
     }
 
@@ -182,7 +185,11 @@ impl Robot {
             let core = w.sim.borrow().robots[r].core.clone();
             let n = core.with_bus(|b| b.sonar_count());
             if i < 0 || i >= i64::from(n) {
-                return Err(invalid(py, "i", format!("no sonar {i} (this robot has {n})")));
+                return Err(invalid(
+                    py,
+                    "i",
+                    format!("no sonar {i} (this robot has {n})"),
+                ));
             }
             Ok(core
                 .read_sonar(SonarId(i as u8))
@@ -248,7 +255,11 @@ impl Robot {
     fn set_impediment_handler(&self, py: Python<'_>, f: Option<Py<PyAny>>) -> PyResult<()> {
         if let Some(f) = &f {
             if !f.bind(py).is_callable() {
-                return Err(invalid(py, "impediment_handler", "must be callable fn(robot, status) or None"));
+                return Err(invalid(
+                    py,
+                    "impediment_handler",
+                    "must be callable fn(robot, status) or None",
+                ));
             }
         }
         let i = self.index;
@@ -261,7 +272,9 @@ impl Robot {
     /// What the write-through cache saved: `writes_sent`, `writes_skipped`, `reads`.
     fn bus_stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let i = self.index;
-        let s = self.h.exec(py, move |_, w| Ok(w.sim.borrow().robots[i].core.bus_stats()))?;
+        let s = self.h.exec(py, move |_, w| {
+            Ok(w.sim.borrow().robots[i].core.bus_stats())
+        })?;
         let d = PyDict::new(py);
         d.set_item("writes_sent", s.writes_sent)?;
         d.set_item("writes_skipped", s.writes_skipped)?;
@@ -283,7 +296,9 @@ impl Robot {
     #[getter]
     fn get_cache_enabled(&self, py: Python<'_>) -> PyResult<bool> {
         let i = self.index;
-        self.h.exec(py, move |_, w| Ok(w.sim.borrow().robots[i].core.cache_enabled()))
+        self.h.exec(py, move |_, w| {
+            Ok(w.sim.borrow().robots[i].core.cache_enabled())
+        })
     }
 
     #[setter]
@@ -307,9 +322,15 @@ impl Robot {
         self.h.exec(py, move |py, w| {
             let mut sim = w.sim.borrow_mut();
             let rec = &mut sim.robots[r];
-            let n = rec.core.with_bus(|b| mobot_core::bus::Buttons::button_count(&*b));
+            let n = rec
+                .core
+                .with_bus(|b| mobot_core::bus::Buttons::button_count(&*b));
             if i >= n {
-                return Err(invalid(py, "i", format!("no button {i} (this robot has {n})")));
+                return Err(invalid(
+                    py,
+                    "i",
+                    format!("no button {i} (this robot has {n})"),
+                ));
             }
             rec.buttons.retain(|(b, _)| *b != i);
             if let Some(t) = thunk {
@@ -325,9 +346,15 @@ impl Robot {
         self.h.exec(py, move |py, w| {
             let mut sim = w.sim.borrow_mut();
             let rec = &mut sim.robots[r];
-            let n = rec.core.with_bus(|b| mobot_core::bus::Buttons::button_count(&*b));
+            let n = rec
+                .core
+                .with_bus(|b| mobot_core::bus::Buttons::button_count(&*b));
             if i >= n {
-                return Err(invalid(py, "i", format!("no button {i} (this robot has {n})")));
+                return Err(invalid(
+                    py,
+                    "i",
+                    format!("no button {i} (this robot has {n})"),
+                ));
             }
             rec.presses |= 1 << i;
             Ok(())
@@ -337,7 +364,11 @@ impl Robot {
     /// Lights LED `i` in `color` ("off", "red", "green", "yellow", "blue").
     fn set_led(&self, py: Python<'_>, i: u8, color: &str) -> PyResult<()> {
         let c = Color::from_name(color).ok_or_else(|| {
-            invalid(py, "color", format!("unknown colour {color:?} (off, red, green, yellow, blue)"))
+            invalid(
+                py,
+                "color",
+                format!("unknown colour {color:?} (off, red, green, yellow, blue)"),
+            )
         })?;
         let r = self.index;
         self.h.exec(py, move |py, w| {
@@ -354,7 +385,9 @@ impl Robot {
     /// The colour LED `i` shows.
     fn led(&self, py: Python<'_>, i: u8) -> PyResult<&'static str> {
         let r = self.index;
-        self.h.exec(py, move |_, w| Ok(w.sim.borrow().robots[r].bus.led(LedId(i)).name()))
+        self.h.exec(py, move |_, w| {
+            Ok(w.sim.borrow().robots[r].bus.led(LedId(i)).name())
+        })
     }
 
     /// Starts `fn(robot)` as another task of this robot (from the next tick; outside a run,
@@ -365,7 +398,8 @@ impl Robot {
         }
         let r = self.index;
         let h = self.h.clone_ref(py);
-        self.h.exec(py, move |py, w| crate::sched::spawn(py, w, &h, r, f))
+        self.h
+            .exec(py, move |py, w| crate::sched::spawn(py, w, &h, r, f))
     }
 
     /// Waits `seconds` of simulated time (on the world's thread outside a run, the world
@@ -373,12 +407,19 @@ impl Robot {
     fn sleep(&self, py: Python<'_>, seconds: f64) -> PyResult<()> {
         check_finite(py, "seconds", seconds)?;
         if seconds < 0.0 {
-            return Err(invalid(py, "seconds", format!("must be zero or more, got {seconds}")));
+            return Err(invalid(
+                py,
+                "seconds",
+                format!("must be zero or more, got {seconds}"),
+            ));
         }
         if self.h.on_owner() {
             let core = self.h.core.bind(py).borrow();
             if core.sched.borrow().is_some() {
-                return Err(mobot_error(py, "sleep() cannot be called inside a predicate"));
+                return Err(mobot_error(
+                    py,
+                    "sleep() cannot be called inside a predicate",
+                ));
             }
             let end = core.sim.borrow().time() + seconds;
             loop {
@@ -396,7 +437,10 @@ impl Robot {
             Reply::Slept => Ok(()),
             Reply::Cancel => Err(crate::errors::cancelled(py)),
             Reply::Value(Err(e)) | Reply::Outcome(Err(e)) => Err(e),
-            _ => Err(crate::errors::simulation_error(py, "unexpected answer to a sleep")),
+            _ => Err(crate::errors::simulation_error(
+                py,
+                "unexpected answer to a sleep",
+            )),
         }
     }
 
@@ -416,7 +460,13 @@ impl Robot {
         let slid = match slid {
             "left" => mobot_circuits::Slide::Left,
             "right" => mobot_circuits::Slide::Right,
-            other => return Err(invalid(py, "slid", format!("must be \"left\" or \"right\", got {other:?}"))),
+            other => {
+                return Err(invalid(
+                    py,
+                    "slid",
+                    format!("must be \"left\" or \"right\", got {other:?}"),
+                ));
+            }
         };
         check_finite(py, "from_normal", f64::from(from_normal))?;
         crate::circuits::check_name(py, &name)?;
@@ -433,7 +483,10 @@ impl Robot {
         if self.h.on_owner() {
             let busy = self.h.core.bind(py).borrow().sched.borrow().is_some();
             if busy {
-                return Err(mobot_error(py, "a circuit cannot start inside a predicate or a handler"));
+                return Err(mobot_error(
+                    py,
+                    "a circuit cannot start inside a predicate or a handler",
+                ));
             }
             return crate::circuits::run_inline(py, &self.h, req);
         }
@@ -442,7 +495,10 @@ impl Robot {
             Reply::Outcome(r) => r,
             Reply::Cancel => Err(crate::errors::cancelled(py)),
             Reply::Value(Err(e)) => Err(e),
-            _ => Err(crate::errors::simulation_error(py, "unexpected answer to a circuit")),
+            _ => Err(crate::errors::simulation_error(
+                py,
+                "unexpected answer to a circuit",
+            )),
         }
     }
 
@@ -474,7 +530,11 @@ impl Robot {
         let args = motion::motion_args(py, kind, keywords, on_exit)?;
         if let Some(u) = &until {
             if !u.bind(py).is_callable() {
-                return Err(invalid(py, "until", "must be a callable until(status) or None"));
+                return Err(invalid(
+                    py,
+                    "until",
+                    "must be a callable until(status) or None",
+                ));
             }
         }
         let req = MotionReq {

@@ -29,8 +29,13 @@ impl Origin {
             return Ok(());
         }
         for (i, entry) in self.scenario.robots.iter().enumerate() {
-            programs::spawn(runner, RobotId(i), entry, programs::robot_seed(self.seed, i))
-                .map_err(|e| format!("robot {:?}: {e}", entry.name))?;
+            programs::spawn(
+                runner,
+                RobotId(i),
+                entry,
+                programs::robot_seed(self.seed, i),
+            )
+            .map_err(|e| format!("robot {:?}: {e}", entry.name))?;
         }
         self.started = true;
         Ok(())
@@ -38,7 +43,10 @@ impl Origin {
 
     /// The goal's time limit, simulated seconds from the start.
     pub(crate) fn timeout(&self) -> f64 {
-        self.scenario.goal.as_ref().map_or(DEFAULT_TIMEOUT, |g| g.timeout)
+        self.scenario
+            .goal
+            .as_ref()
+            .map_or(DEFAULT_TIMEOUT, |g| g.timeout)
     }
 
     /// The goal, checked against `runner`'s world (`None` without a goal).
@@ -52,9 +60,15 @@ impl Origin {
             object,
             body,
             turned: g.turned,
-            reach: g.reach.map(|r| ([r[0] / 1000.0, r[1] / 1000.0], r[2] / 1000.0)),
+            reach: g
+                .reach
+                .map(|r| ([r[0] / 1000.0, r[1] / 1000.0], r[2] / 1000.0)),
             follow: g.follow.as_ref().map(|f| {
-                let path = f.path.iter().map(|p| [p[0] / 1000.0, p[1] / 1000.0]).collect();
+                let path = f
+                    .path
+                    .iter()
+                    .map(|p| [p[0] / 1000.0, p[1] / 1000.0])
+                    .collect();
                 (path, f.tolerance_mm / 1000.0)
             }),
             worst: 0.0,
@@ -96,10 +110,15 @@ impl Goal {
         let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
         let status = GoalStatus {
             object: self.object.clone(),
-            turned: self
-                .turned
-                .map(|need| (world.turned(self.body).unwrap_or(0.0).to_degrees().abs(), need)),
-            reach: self.reach.map(|(t, tol)| (1000.0 * dist(at, t), 1000.0 * tol)),
+            turned: self.turned.map(|need| {
+                (
+                    world.turned(self.body).unwrap_or(0.0).to_degrees().abs(),
+                    need,
+                )
+            }),
+            reach: self
+                .reach
+                .map(|(t, tol)| (1000.0 * dist(at, t), 1000.0 * tol)),
             follow: self.follow.as_ref().map(|(path, tol)| FollowStatus {
                 cross_track: 1000.0 * distance_to_path(at, path),
                 worst: 1000.0 * self.worst,

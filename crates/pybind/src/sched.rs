@@ -17,7 +17,7 @@ use pyo3::prelude::*;
 
 use mobot_core::Event;
 
-use crate::errors::{is_cancelled, mobot_error, CANCELLED};
+use crate::errors::{CANCELLED, is_cancelled, mobot_error};
 use crate::hub::{Mailbox, Msg, Reply, TaskCtx, set_task};
 use crate::motion::{self, MotionWait};
 use crate::result::{RunResult, Trajectories};
@@ -69,7 +69,11 @@ pub(crate) struct Sched {
 }
 
 fn put_reply(w: &WorldCore, t: usize, reply: Reply) {
-    let mailbox = w.sched.borrow().as_ref().map(|s| s.tasks[t].mailbox.clone());
+    let mailbox = w
+        .sched
+        .borrow()
+        .as_ref()
+        .map(|s| s.tasks[t].mailbox.clone());
     if let Some(m) = mailbox {
         m.put(reply);
     }
@@ -116,7 +120,14 @@ fn task_main(ctx: TaskCtx, f: Py<PyAny>, robot: Py<Robot>, thunk: bool, ident: A
 }
 
 /// Adds a task running `f` (`f(robot)`, or `f()` for a button action) to the run.
-fn add_task(py: Python<'_>, w: &WorldCore, h: &Handle, robot: usize, kind: Kind, f: Py<PyAny>) -> PyResult<()> {
+fn add_task(
+    py: Python<'_>,
+    w: &WorldCore,
+    h: &Handle,
+    robot: usize,
+    kind: Kind,
+    f: Py<PyAny>,
+) -> PyResult<()> {
     let name = w.sim.borrow().robots[robot].name.clone();
     let robot_obj = Py::new(
         py,
@@ -156,7 +167,13 @@ fn add_task(py: Python<'_>, w: &WorldCore, h: &Handle, robot: usize, kind: Kind,
 }
 
 /// `r.spawn(fn)`: a new task now if a run is in progress, else one for the next run.
-pub(crate) fn spawn(py: Python<'_>, w: &WorldCore, h: &Handle, robot: usize, f: Py<PyAny>) -> PyResult<()> {
+pub(crate) fn spawn(
+    py: Python<'_>,
+    w: &WorldCore,
+    h: &Handle,
+    robot: usize,
+    f: Py<PyAny>,
+) -> PyResult<()> {
     if w.sched.borrow().is_some() {
         add_task(py, w, h, robot, Kind::Spawned, f)
     } else {
@@ -373,7 +390,10 @@ fn drive(
             step_task(py, w, h, t)?;
         }
         // A scenario's goal first, as `mobot run` checks it (mobot_sim::session).
-        if let Some(reason) = goal.as_deref().and_then(|g| g.check(&w.sim.borrow().runner)) {
+        if let Some(reason) = goal
+            .as_deref()
+            .and_then(|g| g.check(&w.sim.borrow().runner))
+        {
             return Ok(reason);
         }
         if finished(w, rust_programs) {
@@ -501,7 +521,12 @@ pub(crate) struct Plan {
 }
 
 /// `World.run`.
-pub(crate) fn run(py: Python<'_>, world: Py<World>, h: &Handle, plan: Plan) -> PyResult<Py<RunResult>> {
+pub(crate) fn run(
+    py: Python<'_>,
+    world: Py<World>,
+    h: &Handle,
+    plan: Plan,
+) -> PyResult<Py<RunResult>> {
     let Plan {
         programs,
         until,

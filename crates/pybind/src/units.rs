@@ -21,7 +21,11 @@ pub(crate) fn check_finite(py: Python<'_>, name: &str, value: f64) -> PyResult<f
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(invalid(py, name, format!("must be a finite number, got {value}")))
+        Err(invalid(
+            py,
+            name,
+            format!("must be a finite number, got {value}"),
+        ))
     }
 }
 

@@ -13,14 +13,16 @@ use mobot_circuits::BumperLayout;
 use mobot_core::Robot as CoreRobot;
 use mobot_sim::runner::{RobotId, Runner};
 use mobot_sim::scenario::Model;
-use mobot_sim::{BodyId, BodyKind, ObjectSpec, RecordingMeta, Shape, SimBus, WallSpec, WorldConfig};
+use mobot_sim::{
+    BodyId, BodyKind, ObjectSpec, RecordingMeta, Shape, SimBus, WallSpec, WorldConfig,
+};
 
 use crate::errors::{invalid, mobot_error, sim_error, simulation_error, unknown};
 use crate::hub::{AnyBox, Hub, Msg, Op, Reply, current_task, rpc};
 use crate::object::Object;
 use crate::robot::Robot;
 use crate::scenario::Origin;
-use crate::sched::{self, Sched, Plan};
+use crate::sched::{self, Plan, Sched};
 use crate::units::{check_finite, mm, pose_from};
 
 /// One robot, as the world keeps it.
@@ -176,7 +178,10 @@ impl Handle {
                         .map_err(|_| simulation_error(py, "a world call answered the wrong type")),
                     Reply::Value(Err(e)) | Reply::Outcome(Err(e)) => Err(e),
                     Reply::Cancel => Err(crate::errors::cancelled(py)),
-                    _ => Err(simulation_error(py, "unexpected answer from the world's thread")),
+                    _ => Err(simulation_error(
+                        py,
+                        "unexpected answer from the world's thread",
+                    )),
                 }
             }
             Some(_) => Err(simulation_error(
@@ -207,7 +212,9 @@ fn model_spec(py: Python<'_>, model: &str) -> PyResult<mobot_sim::RobotSpec> {
             return Err(invalid(
                 py,
                 "model",
-                format!("unknown model {model:?} (expected \"tommy\", \"lily\", \"camel\" or \"pusher\")"),
+                format!(
+                    "unknown model {model:?} (expected \"tommy\", \"lily\", \"camel\" or \"pusher\")"
+                ),
             ));
         }
     };
@@ -289,7 +296,11 @@ impl World {
             let index = if let Ok(r) = k.cast::<Robot>() {
                 let r = r.get();
                 if !Arc::ptr_eq(&r.h.hub, &world.h.hub) {
-                    return Err(invalid(py, "programs", format!("robot {:?} is of another world", r.name)));
+                    return Err(invalid(
+                        py,
+                        "programs",
+                        format!("robot {:?} is of another world", r.name),
+                    ));
                 }
                 r.index
             } else if let Ok(name) = k.extract::<String>() {
@@ -297,10 +308,18 @@ impl World {
                 let sim = core.sim.borrow();
                 sim.robot_index(py, &name)?
             } else {
-                return Err(invalid(py, "programs", "keys must be robot names or robots"));
+                return Err(invalid(
+                    py,
+                    "programs",
+                    "keys must be robot names or robots",
+                ));
             };
             if !v.is_callable() {
-                return Err(invalid(py, "programs", "values must be callables program(robot)"));
+                return Err(invalid(
+                    py,
+                    "programs",
+                    "values must be callables program(robot)",
+                ));
             }
             progs.push((index, v.unbind()));
         }
@@ -310,7 +329,10 @@ impl World {
         let scenario_name = match &sim.origin {
             // Python functions cannot be re-run from a file: the recording says so, and embeds
             // no scenario, so that `mobot replay --verify` refuses it instead of diverging.
-            Some(o) => format!("{} (Python programs: cannot be re-simulated)", o.scenario.name),
+            Some(o) => format!(
+                "{} (Python programs: cannot be re-simulated)",
+                o.scenario.name
+            ),
             None => "python".to_string(),
         };
         Ok(Plan {
@@ -358,7 +380,11 @@ impl World {
         let end = timeout.map_or(origin.timeout(), |t| sim.time() + t);
         let meta = RecordingMeta {
             scenario_name: origin.scenario.name.clone(),
-            scenario_toml: if replayable { origin.text.clone() } else { String::new() },
+            scenario_toml: if replayable {
+                origin.text.clone()
+            } else {
+                String::new()
+            },
             seed: origin.seed,
             mobot_version: env!("CARGO_PKG_VERSION").to_string(),
         };
@@ -399,10 +425,18 @@ impl World {
         check_finite(py, "physics_hz", physics_hz)?;
         check_finite(py, "control_hz", control_hz)?;
         if physics_hz <= 0.0 {
-            return Err(invalid(py, "physics_hz", format!("must be positive, got {physics_hz}")));
+            return Err(invalid(
+                py,
+                "physics_hz",
+                format!("must be positive, got {physics_hz}"),
+            ));
         }
         if control_hz <= 0.0 {
-            return Err(invalid(py, "control_hz", format!("must be positive, got {control_hz}")));
+            return Err(invalid(
+                py,
+                "control_hz",
+                format!("must be positive, got {control_hz}"),
+            ));
         }
         check_finite(py, "floor_friction", floor_friction)?;
         if floor_friction < 0.0 {
@@ -565,7 +599,9 @@ impl World {
                 return Err(invalid(
                     py,
                     "shape",
-                    format!("unknown shape {other:?} (expected \"box\", \"couch\", \"file-cabinet\" or \"polygon\")"),
+                    format!(
+                        "unknown shape {other:?} (expected \"box\", \"couch\", \"file-cabinet\" or \"polygon\")"
+                    ),
                 ));
             }
         };
@@ -657,7 +693,12 @@ impl World {
     #[getter]
     fn robots(&self, py: Python<'_>) -> PyResult<Vec<Robot>> {
         let names = self.h.exec(py, |_, w| {
-            Ok(w.sim.borrow().robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>())
+            Ok(w.sim
+                .borrow()
+                .robots
+                .iter()
+                .map(|r| r.name.clone())
+                .collect::<Vec<_>>())
         })?;
         Ok(names
             .into_iter()
@@ -670,7 +711,12 @@ impl World {
     #[getter]
     fn objects(&self, py: Python<'_>) -> PyResult<Vec<Object>> {
         let names = self.h.exec(py, |_, w| {
-            Ok(w.sim.borrow().objects.iter().map(|o| o.name.clone()).collect::<Vec<_>>())
+            Ok(w.sim
+                .borrow()
+                .objects
+                .iter()
+                .map(|o| o.name.clone())
+                .collect::<Vec<_>>())
         })?;
         Ok(names
             .into_iter()
@@ -686,14 +732,18 @@ impl World {
     /// The robot called `name` (`KeyError` if none).
     fn robot(&self, py: Python<'_>, name: String) -> PyResult<Robot> {
         let n = name.clone();
-        let index = self.h.exec(py, move |py, w| w.sim.borrow().robot_index(py, &n))?;
+        let index = self
+            .h
+            .exec(py, move |py, w| w.sim.borrow().robot_index(py, &n))?;
         Ok(self.robot_handle(py, index, name))
     }
 
     /// The object called `name` (`KeyError` if none).
     fn object(&self, py: Python<'_>, name: String) -> PyResult<Object> {
         let n = name.clone();
-        let index = self.h.exec(py, move |py, w| w.sim.borrow().object_index(py, &n))?;
+        let index = self
+            .h
+            .exec(py, move |py, w| w.sim.borrow().object_index(py, &n))?;
         Ok(Object {
             h: self.h.clone_ref(py),
             index,
@@ -730,7 +780,10 @@ impl World {
     #[pyo3(signature = (n = 1))]
     fn step(&self, py: Python<'_>, n: u64) -> PyResult<()> {
         if !self.h.on_owner() {
-            return Err(mobot_error(py, "step() is for the world's own thread, not a program"));
+            return Err(mobot_error(
+                py,
+                "step() is for the world's own thread, not a program",
+            ));
         }
         let core = self.h.core.bind(py).borrow();
         if core.sched.borrow().is_some() {
@@ -762,7 +815,11 @@ impl World {
         if let Some(t) = timeout {
             check_finite(py, "timeout", t)?;
             if t < 0.0 {
-                return Err(invalid(py, "timeout", format!("must be zero or more, got {t}")));
+                return Err(invalid(
+                    py,
+                    "timeout",
+                    format!("must be zero or more, got {t}"),
+                ));
             }
         }
         let world = slf.get();
@@ -790,8 +847,14 @@ impl World {
             Ok(format!(
                 "World(time={:.3}, robots={:?}, objects={:?})",
                 sim.time(),
-                sim.robots.iter().map(|r| r.name.as_str()).collect::<Vec<_>>(),
-                sim.objects.iter().map(|o| o.name.as_str()).collect::<Vec<_>>()
+                sim.robots
+                    .iter()
+                    .map(|r| r.name.as_str())
+                    .collect::<Vec<_>>(),
+                sim.objects
+                    .iter()
+                    .map(|o| o.name.as_str())
+                    .collect::<Vec<_>>()
             ))
         })
     }

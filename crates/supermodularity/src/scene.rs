@@ -376,7 +376,10 @@ mod tests {
         for (i, f) in faces(size).iter().enumerate() {
             let p = f.robot_pose(0.2, 0.3, 0.4);
             let (along, out) = f.locate(p);
-            assert!((along - 0.2).abs() < 1e-12 && (out - 0.3).abs() < 1e-12, "face {i}");
+            assert!(
+                (along - 0.2).abs() < 1e-12 && (out - 0.3).abs() < 1e-12,
+                "face {i}"
+            );
             assert_eq!(nearest_face(size, p), i);
         }
     }

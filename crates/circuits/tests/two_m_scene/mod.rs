@@ -184,7 +184,12 @@ pub fn all_runs<P: Copy + PartialEq + Send + Sync + 'static>(
     done.sort_by_key(|(_, r)| r.seed);
     policies
         .iter()
-        .map(|&p| done.iter().filter(|(q, _)| *q == p).map(|(_, r)| *r).collect())
+        .map(|&p| {
+            done.iter()
+                .filter(|(q, _)| *q == p)
+                .map(|(_, r)| *r)
+                .collect()
+        })
         .collect()
 }
 

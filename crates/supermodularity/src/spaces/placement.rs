@@ -67,7 +67,13 @@ impl Placement {
 
     /// Adds the second robot, if there is one, in contact and square to its face.
     pub fn add_other(&self, run: &mut Runner, size: [f64; 2], model: Model) -> Option<RobotId> {
-        Some(scene::add_at_contact(run, "other", size, model, self.other?))
+        Some(scene::add_at_contact(
+            run,
+            "other",
+            size,
+            model,
+            self.other?,
+        ))
     }
 
     /// For a sample's detail line: "face F aim A m from B° gap G m".

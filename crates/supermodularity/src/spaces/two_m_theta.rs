@@ -190,7 +190,8 @@ impl Config {
         scene::run_until(&mut run, LIMIT, |run| {
             let w = run.world();
             let pose = w.pose(object).expect("the object exists");
-            pose.x >= TRAVEL || w.turned(object).expect("the object exists").abs() > 60f64.to_radians()
+            pose.x >= TRAVEL
+                || w.turned(object).expect("the object exists").abs() > 60f64.to_radians()
         });
         let w = run.world();
         let pose = w.pose(object).expect("the object exists");
