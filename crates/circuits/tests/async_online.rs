@@ -20,10 +20,19 @@
 //!   686 s; measured before both);
 //! - rate against the robot count (seeds 0-9, 300 s; the same main): 2 robots 1.61°/s (per
 //!   seed 1.34-1.88), 3 robots 1.39°/s (1.03-1.72, −14%), 4 robots 1.08°/s (0.50-1.64, −33%);
-//!   one robot alone 1.64°/s (1.45-1.75). With the anti-windup and the first search: 1.58,
+//!   one robot alone 1.63°/s (1.37-1.75). With the anti-windup and the first search: 1.58,
 //!   1.48, 1.04; before both: 1.69, 1.39, 1.32, 1.64 alone. More robots are **not** faster
 //!   here, so the test asserts only that they turn it the same way. Impediments per run 3.9,
 //!   4.4, 16.6; grazes 6.5, 11.3, 33.1; missed spins 3.8, 6.1, 6.6 (2, 3, 4 robots);
+//! - workspace against the robot count (the same runs; section 7: "one robot alone can cause
+//!   reorientations by executing (push-track), but this may require a large workspace area"):
+//!   the couch centre's largest distance from its start is 1.42 m with one robot (per seed
+//!   1.07-2.15), 1.85 m with 2 (0.92-2.66), 2.46 m with 3 (1.51-4.66), 2.20 m with 4
+//!   (0.83-3.11); per revolution turned 1.06, 1.39, 2.17, 2.69 m; the bounding box of its path
+//!   2.68, 3.96, 6.27, 4.69 m². More robots take **more** room here, not less, so that is not
+//!   asserted either (not tested why; likely: a lone robot walks round the couch face after
+//!   face, so its pushes from the four sides roughly cancel in translation, while several
+//!   robots push at once from wherever they stand and the couch wanders);
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 111-487°
 //!   in the next 300 s (mean 324°, 1.08°/s); before the anti-windup, with the first search,
 //!   20/20 by 93-600° (mean 336°); with the anti-windup and the first search 16/20 (below).
@@ -153,6 +162,11 @@ struct Run {
     unaligned_on_robot: u32,
     /// Clockwise rotation at the mark time, degrees.
     at_mark: Option<f64>,
+    /// The workspace (section 7: one robot alone "may require a large workspace area"): the
+    /// largest distance of the couch's centre from where it started, m.
+    drift: f64,
+    /// The area of the bounding box (world axes) the couch's centre swept, m².
+    swept: f64,
     /// Where the robots' time went and which pushes turned the couch.
     traffic: Traffic,
 }
@@ -467,6 +481,8 @@ fn reorient(
     };
     let mut furthest = 0.0f64;
     let mut last_cw = 0.0;
+    let start = run.world().pose(couch).unwrap();
+    let (mut lo, mut hi) = ([start.x, start.y], [start.x, start.y]);
     // ASYNC_WHERE=k: every k control ticks, where each robot is on the couch (diagnosis).
     let where_every: u64 = std::env::var("ASYNC_WHERE").map_or(0, |s| s.parse().unwrap());
     while run.world().time() < limit {
@@ -480,6 +496,12 @@ fn reorient(
             print_where(&run, couch, &ids, &classes, cw);
         }
         last_cw = cw;
+        let c = run.world().pose(couch).unwrap();
+        out.drift = out.drift.max((c.x - start.x).hypot(c.y - start.y));
+        (lo, hi) = (
+            [lo[0].min(c.x), lo[1].min(c.y)],
+            [hi[0].max(c.x), hi[1].max(c.y)],
+        );
         furthest = furthest.max(cw);
         out.back = out.back.max(furthest - cw);
         if out.at_mark.is_none() && run.world().time() >= mark {
@@ -509,6 +531,7 @@ fn reorient(
             phase_secs: l.traffic.phase_secs,
             ..out.traffic
         },
+        swept: (hi[0] - lo[0]) * (hi[1] - lo[1]),
         ..out
     }
 }
@@ -594,9 +617,12 @@ fn traffic_by_robot_count() {
             t.add(u);
         }
         println!(
-            "{robots} robots: {:.2}°/s over {} seeds × {limit} s",
+            "{robots} robots: {:.2}°/s over {} seeds × {limit} s; couch centre drift {:.2} m, swept {:.2} m², drift per revolution {:.2} m (means)",
             mean(runs.iter().map(|r| r.turned / r.time)),
-            runs.len()
+            runs.len(),
+            mean(runs.iter().map(|r| r.drift)),
+            mean(runs.iter().map(|r| r.swept)),
+            mean(runs.iter().map(|r| r.drift / (r.turned / 360.0).max(0.25))),
         );
         t.print(&format!("{robots} robots"));
     }
@@ -604,7 +630,7 @@ fn traffic_by_robot_count() {
 
 fn print(r: &Run) {
     println!(
-        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {} unaligned {} ({} on a robot)",
+        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {} unaligned {} ({} on a robot); centre drift {:.2} m, swept {:.2} m²",
         r.seed,
         r.robots,
         r.mass,
@@ -620,7 +646,9 @@ fn print(r: &Run) {
         r.inside_cone,
         r.seeks,
         r.unaligned,
-        r.unaligned_on_robot
+        r.unaligned_on_robot,
+        r.drift,
+        r.swept
     );
 }
 
@@ -698,22 +726,26 @@ fn two_robots_turn_the_couch_three_revolutions_one_way() {
     }
 }
 
-/// Seconds over which the turning rate is measured for 2, 3 and 4 robots.
+/// Seconds over which the turning rate is measured for 1, 2, 3 and 4 robots.
 const RATE_WINDOW: f64 = 300.0;
-/// Clockwise turn that at least 90 % of runs with 2, 3 or 4 robots make in `RATE_WINDOW`,
-/// degrees.
+/// Clockwise turn that at least 90 % of runs with 1-4 robots make in `RATE_WINDOW`, degrees.
 const SAME_WAY_DEG: f64 = 90.0;
 
-/// Section 7: "when the same code is distributed over multiple robots, the output of the system
-/// is the same (e.g., the object rotates), but perhaps at a faster rate". What is asserted is the
-/// first part: with 3 and 4 robots running the same program the couch turns the same way,
-/// clockwise in every run and by at least `SAME_WAY_DEG` in at least 90 % of runs. The rate
-/// against the robot count is printed with its spread over the seeds, and the [`Traffic`] that
-/// explains it; it is **not** faster here (see the module docs), so that is not asserted.
+/// Section 7: "one robot alone can cause reorientations by executing (push-track), but this may
+/// require a large workspace area. When the same code is distributed over multiple robots, the
+/// output of the system is the same (e.g., the object rotates), but perhaps at a faster rate".
+/// What is asserted is the same output: with 1, 2, 3 and 4 robots running the same program the
+/// couch turns the same way, clockwise in every run and by at least `SAME_WAY_DEG` in at least
+/// 90 % of runs. Printed with their spread over the seeds, against the robot count: the rate,
+/// the [`Traffic`] that explains it, and the workspace (the couch centre's largest distance from
+/// its start, the area of the box it swept, and that distance per revolution turned). Neither
+/// is better with more robots here (see the module docs): more robots turn it no faster and
+/// move it *further* (1.42, 1.85, 2.46, 2.20 m with 1-4 robots), so neither is asserted.
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
-    for robots in [2, 3, 4] {
+    let mut drifts = Vec::new();
+    for robots in [1, 2, 3, 4] {
         let runs = over_seeds(0..10, |seed| {
             reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
         });
@@ -739,6 +771,24 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             ),
             mean(runs.iter().map(|r| r.spins_missed as f64)),
         );
+        // The workspace: the centre's largest distance from its start, per run and per
+        // revolution turned (a run that turned less than a quarter counts as a quarter).
+        let drift = mean(runs.iter().map(|r| r.drift));
+        let per_rev = |r: &Run| r.drift / (r.turned / 360.0).max(0.25);
+        let spread = |f: &dyn Fn(&Run) -> f64| {
+            let xs = runs.iter().map(f);
+            (
+                xs.clone().fold(f64::INFINITY, f64::min),
+                xs.fold(0.0, f64::max),
+            )
+        };
+        let (dlo, dhi) = spread(&|r| r.drift);
+        let (plo, phi) = spread(&per_rev);
+        println!(
+            "ASYNC-ONLINE, {robots} robots: workspace: couch centre at most {drift:.2} m from its start ({dlo:.2}-{dhi:.2}), its box {:.2} m², {:.2} m per revolution ({plo:.2}-{phi:.2})",
+            mean(runs.iter().map(|r| r.swept)),
+            mean(runs.iter().map(per_rev)),
+        );
         // Every run turns the couch clockwise; nearly all by a quarter turn or more (with four
         // robots crowding one couch a run can lose minutes to traffic: seed 9 turned 68°).
         for r in &runs {
@@ -746,11 +796,16 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
         common::experiment(
-            &format!("ASYNC-ONLINE with {robots} robots, {RATE_WINDOW} s"),
+            &format!(
+                "ASYNC-ONLINE with {robots} robot{}, {RATE_WINDOW} s",
+                if robots == 1 { "" } else { "s" }
+            ),
             runs.len(),
             far,
-            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s"),
-            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\" (not faster here)",
+            &format!(
+                "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; centre moved ≤ {drift:.2} m"
+            ),
+            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\", less workspace than one alone (neither here)",
         );
         println!(
             "ASYNC-ONLINE, {robots} robots: {far}/{} runs turned ≥ {SAME_WAY_DEG}° clockwise",
@@ -762,14 +817,20 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             runs.len()
         );
         rates.push(rate);
+        drifts.push(drift);
     }
     println!(
-        "rate against robot count: 2 → {:.2}°/s, 3 → {:.2}°/s ({:+.0}%), 4 → {:.2}°/s ({:+.0}%)",
+        "rate against robot count: 1 → {:.2}°/s, 2 → {:.2}°/s, 3 → {:.2}°/s ({:+.0}% of 2), 4 → {:.2}°/s ({:+.0}% of 2)",
         rates[0],
         rates[1],
-        100.0 * (rates[1] / rates[0] - 1.0),
         rates[2],
-        100.0 * (rates[2] / rates[0] - 1.0)
+        100.0 * (rates[2] / rates[1] - 1.0),
+        rates[3],
+        100.0 * (rates[3] / rates[1] - 1.0)
+    );
+    println!(
+        "workspace against robot count (couch centre's largest distance from its start): 1 → {:.2} m, 2 → {:.2} m, 3 → {:.2} m, 4 → {:.2} m",
+        drifts[0], drifts[1], drifts[2], drifts[3]
     );
 }
 

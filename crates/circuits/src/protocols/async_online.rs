@@ -81,7 +81,10 @@
 //! 20/20 (by 111-487°, mean 324° in 300 s; with the first, nearest-echo search 16/20).
 //! Three and four robots turn it the same way but **not faster** (seeds 0-9, 300 s): 1 robot
 //! 1.64°/s, 2 robots 1.61 (1.34-1.88 by seed), 3 robots 1.39 (1.03-1.72), 4 robots 1.08
-//! (0.50-1.64); section 7's "perhaps at a faster rate" is not reproduced. Not because one robot
+//! (0.50-1.64); section 7's "perhaps at a faster rate" is not reproduced. Nor is its workspace
+//! claim ("one robot alone [...] may require a large workspace area"): in the same runs the
+//! couch's centre goes at most 1.42 m from its start with one robot, 1.85, 2.46 and 2.20 m
+//! with 2, 3 and 4 (per revolution turned 1.06, 1.39, 2.17, 2.69 m). Not because one robot
 //! already pushes the couch at full speed (two pushing at once turn it ~45% faster than one),
 //! but because the time with at least one robot pushing stays at 43-47% with 2-4 robots (39%
 //! alone). The largest loss that grows with the count is robots meeting robots: a spin or a
