@@ -396,12 +396,33 @@ fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
     (run, couch, ids, mass)
 }
 
-/// Every robot's program parameters: the defaults, with the robot's own seed.
+/// Every robot's program parameters: the defaults, with the robot's own seed. For trying
+/// changes by hand (diagnosis only; the tests' figures are with the defaults): `ASYNC_GIVE_WAY`
+/// (the give-way force limit), `ASYNC_RIM` (align's rim tries), `ASYNC_RETRACK` (track the face), `ASYNC_PUSH_TORQUE` and
+/// `ASYNC_PUSH_VEL` (the push's force limit and speed).
 fn params(seed: u64, robot: usize) -> AsyncOnlineParams {
-    AsyncOnlineParams {
+    let knob = |name: &str| std::env::var(name).ok().map(|s| s.parse::<f32>().unwrap());
+    let mut p = AsyncOnlineParams {
         seed: seed.wrapping_mul(31).wrapping_add(robot as u64),
         ..AsyncOnlineParams::default()
+    };
+    if let Some(v) = knob("ASYNC_GIVE_WAY") {
+        p.give_way = v;
     }
+    if let Some(v) = knob("ASYNC_RIM") {
+        p.track.align.rim_tries = v as u32;
+        p.spin.align.rim_tries = v as u32;
+    }
+    if let Some(v) = knob("ASYNC_PUSH_TORQUE") {
+        p.track.push.torque = v;
+    }
+    if let Some(v) = knob("ASYNC_RETRACK") {
+        p.retrack = v;
+    }
+    if let Some(v) = knob("ASYNC_PUSH_VEL") {
+        p.track.push.vel = v;
+    }
+    p
 }
 
 /// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until the goal, if
