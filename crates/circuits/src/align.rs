@@ -20,12 +20,12 @@
 use core::convert::Infallible;
 use core::future::Future;
 
-use mobot_core::bus::{BumperMask, BumperShape, Bus, Direction};
+use mobot_core::bus::{BumperShape, Bus, Direction};
 use mobot_core::tasks::{Either, race};
-use mobot_core::units::{Degrees, SwitchId};
+use mobot_core::units::Degrees;
 use mobot_core::{MotionError, Outcome, Robot};
 
-use crate::contact::{BumperLayout, Side, wrap};
+use crate::contact::{BumperLayout, Side};
 use crate::rng::Rng;
 
 /// The settings of `align`.
@@ -59,11 +59,6 @@ pub struct AlignParams {
     /// On a blade: the force limit of that press, torque units (gentle: it holds the blade on
     /// the face without pushing a box along).
     pub press_torque: f32,
-    /// On a ring: give up after this many failed rotations on a contact that has never closed
-    /// two adjacent switches at once (a round rim, such as another robot's, or a corner: only a
-    /// flat face presses two neighbours together), instead of the full `tries` × `reacquires`
-    /// budget; `0` never gives up early.
-    pub rim_tries: u32,
 }
 
 impl Default for AlignParams {
@@ -81,7 +76,6 @@ impl Default for AlignParams {
             centre_vel: 5.0,
             press_vel: 40.0,
             press_torque: 30.0,
-            rim_tries: 0,
         }
     }
 }
@@ -130,14 +124,8 @@ pub async fn align<B: Bus>(
 ) -> Result<Aligned, MotionError<B::Error>> {
     let layout = BumperLayout::of_robot(r);
     let (mut rotations, mut reacquires, mut failed) = (0, 0, 0);
-    // Whether the contact has closed two adjacent switches at once (a face), and the rotations
-    // failed on it while it has not (a rim).
-    let ring = layout.shape() == BumperShape::Ring;
-    let pair_seen = core::cell::Cell::new(false);
-    let mut rim_failed = 0;
     loop {
         let pressed = r.read_bumpers()?;
-        pair_seen.set(pair_seen.get() || neighbours_pressed(&layout, pressed));
         match layout.side(pressed) {
             Side::Front => {
                 return Ok(Aligned::Square {
@@ -146,9 +134,6 @@ pub async fn align<B: Bus>(
                 });
             }
             Side::None => {
-                // A new contact.
-                pair_seen.set(false);
-                rim_failed = 0;
                 if !approach(r, p).await? {
                     return Ok(Aligned::Failed);
                 }
@@ -161,21 +146,17 @@ pub async fn align<B: Bus>(
                     r,
                     &layout,
                     p,
-                    r.tolerate_impediments(r.rotate().by(bearing).vel(p.rotate_vel).until(|s| {
-                        pair_seen.set(pair_seen.get() || neighbours_pressed(&layout, s.bumpers));
-                        layout.front_pair_pressed(s.bumpers)
-                    })),
+                    r.tolerate_impediments(
+                        r.rotate()
+                            .by(bearing)
+                            .vel(p.rotate_vel)
+                            .until(|s| layout.front_pair_pressed(s.bumpers)),
+                    ),
                 )
                 .await?;
                 rotations += 1;
                 if out != Outcome::Until(true) {
                     failed += 1;
-                    if ring && !pair_seen.get() {
-                        rim_failed += 1;
-                        if p.rim_tries > 0 && rim_failed >= p.rim_tries {
-                            return Ok(Aligned::Failed);
-                        }
-                    }
                 } else if p.centre {
                     centre(r, &layout, bearing.signum(), p).await?;
                 }
@@ -193,27 +174,8 @@ pub async fn align<B: Bus>(
             reacquire(r, p, rng).await?;
             reacquires += 1;
             failed = 0;
-            pair_seen.set(false);
-            rim_failed = 0;
         }
     }
-}
-
-/// Whether two neighbouring switches of the ring (bearings one spacing apart) are pressed at
-/// once: a flat face does that whenever its normal is near their midpoint, a round rim never.
-fn neighbours_pressed(layout: &BumperLayout, mask: BumperMask) -> bool {
-    let n = layout.count();
-    let spacing = 360.0 / n.max(1) as f32;
-    let pressed = |i: usize| mask.is_pressed(SwitchId(i as u8));
-    (0..n).any(|i| {
-        pressed(i)
-            && (i + 1..n).any(|j| {
-                pressed(j)
-                    && libm::fabsf(wrap(
-                        layout.bearing(SwitchId(i as u8)).0 - layout.bearing(SwitchId(j as u8)).0,
-                    )) < spacing * 1.1
-            })
-    })
 }
 
 /// Having entered the both-closed window turning `sign`-wards, sweep on slowly until the pair

@@ -106,6 +106,41 @@
 //!   graze at 200 mm/s and 120°/s: 1.59, 1.31, 1.23, 1.13 (more robots touching robots: 10%,
 //!   25%, 27% of robot time with 2, 3, 4).
 //!
+//! Tried later (seeds 0-9, 300 s, against 1.63, 1.61, 1.39, 1.08 unchanged; the code and the
+//! `ASYNC_*` knobs that turn each on are in commit f630ac1, e.g. `ASYNC_RETRACK=20
+//! ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test ... traffic -- --nocapture` there); none made
+//! both 3 and 4 robots faster than 2, so none was kept:
+//!
+//! - a rim told from a face inside align: a contact that has not closed two neighbouring
+//!   switches at once gives up after one failed rotation (push-track's and the search's align;
+//!   `ASYNC_RIM=1`): 0.97, 1.03, 1.17 (4 robots not run). It gives up on faces too: a turn that
+//!   loses the contact closes no pair either, and squaring up to the couch often loses it (a
+//!   lone robot's spins rose to 46% of its program time, its searches to 21%);
+//! - robots not pushing give way: the translation's force limit 60 for every motion but the
+//!   push, and so while the robot turns (`ASYNC_GIVE_WAY=60`): 0.76, 1.11, 1.03 (4 not run); a
+//!   lone robot spent 27% of its time in sonar searches;
+//! - tracking the face inside push-track: when the bumpers read the heading 20° or more further
+//!   off the face normal than the push angle (the couch has turned under the held heading),
+//!   pause, turn back to 35° in place and push on (`ASYNC_RETRACK=20`): **2.86, 3.19**, 2.27,
+//!   2.06. Every count nearly doubles and two robots beat one, but 3 and 4 stay below 2
+//!   (touching robots 23% and 20% of robot time, failed aligns 29% and 21% of program time),
+//!   and it is no longer the report's loop: a lone robot never reaches the end of its face
+//!   (0-1 contact breaks in 300 s against 7-9), it tugs the couch round a circle (its centre
+//!   2.5-3.1 m from the start, its box about 9 m²: section 7's "large workspace"). At 10° it fires
+//!   on the 45° switch alone, so it re-aims without end (one robot 0.25); at 30° only a corner's
+//!   75° reading fires it (one robot 0.89); at 20° with the push at 80 mm/s: 2.02, 2.30, 1.60,
+//!   1.50;
+//! - the push's force limit 120 instead of 180 (`ASYNC_PUSH_TORQUE=120`): 1.51, 1.40, 1.35,
+//!   0.84 (impediments per run 1.2, 12.3, 17.2, 22.6 against 0, 3.9, 4.4, 16.6: a weaker
+//!   push stalls more; two pushing at once still turn it at 3.9°/s, as at 180);
+//! - the push's speed (`ASYNC_PUSH_VEL`): at 80 mm/s 1.85, 1.56, **1.66**, 1.19 (three faster
+//!   than two, four not: touching robots 3%, 9%, 18% of robot time with 2, 3, 4, failed aligns
+//!   5%, 11%, 17% of program time); at 60 mm/s 1.57, 1.17, 1.39, 1.17; at 100 mm/s 1.84,
+//!   1.75, 1.55, 1.09; at 180 mm/s 1.12, 1.11, 1.05, 1.06. The per-seed standard deviation is
+//!   0.1-0.5°/s, so a mean of ten seeds has a standard error of 0.03-0.17°/s (0.07 and 0.08 for
+//!   2 and 3 robots unchanged): 80 mm/s's three-beat-two (1.66 ± 0.16 against 1.56 ± 0.09) is
+//!   within it, and at no speed are both 3 and 4 robots faster than 2.
+//!
 //! A weakness seen on the way, and fixed: the sonar search latched onto a robot that stood
 //! still. The servo's anti-windup of the reference shifted the halted-robot runs chaotically,
 //! and with the first search (turn to one of the echoes near the nearest) the other robot then
@@ -396,33 +431,12 @@ fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
     (run, couch, ids, mass)
 }
 
-/// Every robot's program parameters: the defaults, with the robot's own seed. For trying
-/// changes by hand (diagnosis only; the tests' figures are with the defaults): `ASYNC_GIVE_WAY`
-/// (the give-way force limit), `ASYNC_RIM` (align's rim tries), `ASYNC_RETRACK` (track the face), `ASYNC_PUSH_TORQUE` and
-/// `ASYNC_PUSH_VEL` (the push's force limit and speed).
+/// Every robot's program parameters: the defaults, with the robot's own seed.
 fn params(seed: u64, robot: usize) -> AsyncOnlineParams {
-    let knob = |name: &str| std::env::var(name).ok().map(|s| s.parse::<f32>().unwrap());
-    let mut p = AsyncOnlineParams {
+    AsyncOnlineParams {
         seed: seed.wrapping_mul(31).wrapping_add(robot as u64),
         ..AsyncOnlineParams::default()
-    };
-    if let Some(v) = knob("ASYNC_GIVE_WAY") {
-        p.give_way = v;
     }
-    if let Some(v) = knob("ASYNC_RIM") {
-        p.track.align.rim_tries = v as u32;
-        p.spin.align.rim_tries = v as u32;
-    }
-    if let Some(v) = knob("ASYNC_PUSH_TORQUE") {
-        p.track.push.torque = v;
-    }
-    if let Some(v) = knob("ASYNC_RETRACK") {
-        p.retrack = v;
-    }
-    if let Some(v) = knob("ASYNC_PUSH_VEL") {
-        p.track.push.vel = v;
-    }
-    p
 }
 
 /// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until the goal, if

@@ -92,8 +92,11 @@
 //! ([`AsyncStep::Unaligned`]: 0.3, 1.9, 7.5, 13.4 failed aligns per run with 1-4 robots, three
 //! quarters of them with 3-4 robots ending touching another robot, 18-22% of program time with
 //! 3-4). Failing those aligns sooner, backing away and trying again instead of spinning,
-//! standing off behind a robot met on the face, or quicker spins and grazes did not make more
-//! robots faster (the figures in tests/async_online.rs), so none of them is here.
+//! standing off behind a robot met on the face, quicker spins and grazes, telling a rim from a
+//! face inside align, giving way outside the push, a lower force limit or another speed for
+//! the push, or tracking the face during the push (which nearly doubles every count's rate but
+//! leaves 3 and 4 robots slower than 2) did not make more robots faster (the figures in
+//! tests/async_online.rs), so none of them is here.
 //!
 //! # Stopping
 //!
@@ -102,11 +105,9 @@
 //! ([`race`](mobot_core::tasks::race)): the dropped motion stops its axes. The robots do not
 //! depend on each other, so the others carry on.
 
-use core::cell::Cell;
 use core::convert::Infallible;
 
 use mobot_core::bus::Bus;
-use mobot_core::defaults::DefaultKey;
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
 use crate::align::{AlignParams, Aligned, align};
@@ -168,17 +169,6 @@ pub struct AsyncOnlineParams {
     /// How much nearer than the sonar surface either side of it something narrow must echo to
     /// be taken for a robot standing in front of it, mm; see [`SeekParams::bump`].
     pub seek_bump: f32,
-    /// Track the face: when the contact's bearing shows the heading this many degrees further
-    /// off the face normal than the push-track angle (the object has turned under the held
-    /// heading), the push pauses, the robot turns back to the push-track angle in place, and the
-    /// push goes on. `0` holds the heading for the whole push (the report's push-track).
-    pub retrack: f32,
-    /// Give way: the translation's force limit, torque units, of every motion but the push
-    /// (spins, grazes, searches, align's approaches and the position the axis holds while the
-    /// robot turns), so that a robot not pushing yields to the object or to another robot
-    /// pressing into it instead of standing like a post. The push keeps its own `'torque`.
-    /// `0` leaves the robot's default (the full limit).
-    pub give_way: f32,
     /// Seed of the robot's own random choices (align's reacquire); give each robot its own.
     pub seed: u64,
 }
@@ -256,8 +246,6 @@ impl Default for AsyncOnlineParams {
             seek_extent: 400.0,
             seek_join: 500.0,
             seek_bump: 150.0,
-            retrack: 0.0,
-            give_way: 0.0,
             seed: 0,
         }
     }
@@ -298,10 +286,6 @@ pub async fn async_online_observed<B: Bus>(
     mut on_step: impl FnMut(AsyncStep),
 ) -> Result<Infallible, MotionError<B::Error>> {
     let mut rng = Rng::new(p.seed);
-    let _restore = (p.give_way > 0.0)
-        .then(|| GiveWay::new(r, p.give_way))
-        .transpose()
-        .map_err(MotionError::Arg)?;
     loop {
         // 1. (push-track) until contact break or impediment
         let pushed = push_track_sensing(r, p, &mut rng).await?;
@@ -324,28 +308,6 @@ pub async fn async_online_observed<B: Bus>(
                 }
             }
         }
-    }
-}
-
-/// The robot's default translation `'torque` lowered to give way while the program runs, and
-/// put back when it ends (or is dropped).
-struct GiveWay<'r, B: Bus> {
-    robot: &'r Robot<B>,
-    was: f32,
-}
-
-impl<'r, B: Bus> GiveWay<'r, B> {
-    fn new(robot: &'r Robot<B>, limit: f32) -> Result<Self, mobot_core::ArgError> {
-        let was = robot.get_default(DefaultKey::Torque);
-        robot.set_default(DefaultKey::Torque, limit)?;
-        Ok(GiveWay { robot, was })
-    }
-}
-
-impl<B: Bus> Drop for GiveWay<'_, B> {
-    fn drop(&mut self) {
-        // The value was valid when it was read.
-        let _ = self.robot.set_default(DefaultKey::Torque, self.was);
     }
 }
 
@@ -434,17 +396,6 @@ async fn spin_round<B: Bus>(
     Ok(())
 }
 
-/// Why the sensing push's predicate stopped it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Ended {
-    /// Every switch open for `break_ticks`.
-    Break,
-    /// The contact's bearing inside the friction-cone sensor's angle.
-    Cone,
-    /// The heading too far off the face normal: turn back and push on.
-    Retrack,
-}
-
 /// How a sensing push-track ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pushed {
@@ -493,57 +444,35 @@ pub async fn push_track_sensing<B: Bus>(
     let layout = BumperLayout::of_robot(r);
     let angle = pushing_angle(&layout, t);
     let (mut open_for, mut inside_for) = (0, 0);
-    let (off_for, off_normal) = (Cell::new(0), Cell::new(angle));
-    let mut watch = |s: &MotionStatus| {
+    let mut off_normal = angle;
+    let watch = |s: &MotionStatus| {
         open_for = if s.bumpers.is_empty() {
             open_for + 1
         } else {
             0
         };
         if open_for >= t.break_ticks {
-            return Some(Ended::Break);
+            return Some(Tracked::ContactBreak);
         }
         let off = layout.contact_bearing(s.bumpers).map(|b| -side * b.0);
         if let Some(off) = off.filter(|o| *o < 80.0) {
-            off_normal.set(off.max(angle));
+            off_normal = off.max(angle);
         }
         inside_for = if off.is_some_and(|o| libm::fabsf(o) < p.cone) {
             inside_for + 1
         } else {
             0
         };
-        if p.cone > 0.0 && inside_for >= p.cone_ticks.max(1) {
-            return Some(Ended::Cone);
-        }
-        off_for.set(if off.is_some_and(|o| o < 80.0 && o >= angle + p.retrack) {
-            off_for.get() + 1
-        } else {
-            0
-        });
-        (p.retrack > 0.0 && off_for.get() >= p.cone_ticks.max(1)).then_some(Ended::Retrack)
+        (p.cone > 0.0 && inside_for >= p.cone_ticks.max(1)).then_some(Tracked::Impediment)
     };
-    let ended = loop {
-        match prim_push(r, &t.push, &mut watch).await? {
-            Outcome::Until(Ended::Break) => break Some(Tracked::ContactBreak),
-            Outcome::Until(Ended::Cone) => break None,
-            Outcome::Until(Ended::Retrack) => {
-                // Back to the push-track angle off the face as the bumpers read it.
-                let back = off_normal.get() - angle;
-                r.tolerate_impediments(
-                    r.rotate()
-                        .by(-side * back)
-                        .vel(p.spin.align.rotate_vel * 2.0),
-                )
-                .await?;
-                off_normal.set(angle);
-                off_for.set(0);
-            }
-            _ => break Some(Tracked::Impediment),
-        }
+    let ended = match prim_push(r, &t.push, watch).await? {
+        Outcome::Until(Tracked::ContactBreak) => Some(Tracked::ContactBreak),
+        Outcome::Until(_) => None,
+        _ => Some(Tracked::Impediment),
     };
     Ok(Pushed {
         ended,
-        off_normal: off_normal.get(),
+        off_normal,
         aligned: true,
     })
 }
