@@ -20,10 +20,19 @@
 //!   686 s; measured before both);
 //! - rate against the robot count (seeds 0-9, 300 s; the same main): 2 robots 1.61°/s (per
 //!   seed 1.34-1.88), 3 robots 1.39°/s (1.03-1.72, −14%), 4 robots 1.08°/s (0.50-1.64, −33%);
-//!   one robot alone 1.64°/s (1.45-1.75). With the anti-windup and the first search: 1.58,
+//!   one robot alone 1.63°/s (1.37-1.75). With the anti-windup and the first search: 1.58,
 //!   1.48, 1.04; before both: 1.69, 1.39, 1.32, 1.64 alone. More robots are **not** faster
 //!   here, so the test asserts only that they turn it the same way. Impediments per run 3.9,
 //!   4.4, 16.6; grazes 6.5, 11.3, 33.1; missed spins 3.8, 6.1, 6.6 (2, 3, 4 robots);
+//! - workspace against the robot count (the same runs; section 7: "one robot alone can cause
+//!   reorientations by executing (push-track), but this may require a large workspace area"):
+//!   the couch centre's largest distance from its start is 1.42 m with one robot (per seed
+//!   1.07-2.15), 1.85 m with 2 (0.92-2.66), 2.46 m with 3 (1.51-4.66), 2.20 m with 4
+//!   (0.83-3.11); per revolution turned 1.06, 1.39, 2.17, 2.69 m; the bounding box of its path
+//!   2.68, 3.96, 6.27, 4.69 m². More robots take **more** room here, not less, so that is not
+//!   asserted either (not tested why; likely: a lone robot walks round the couch face after
+//!   face, so its pushes from the four sides roughly cancel in translation, while several
+//!   robots push at once from wherever they stand and the couch wanders);
 //! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 111-487°
 //!   in the next 300 s (mean 324°, 1.08°/s); before the anti-windup, with the first search,
 //!   20/20 by 93-600° (mean 336°); with the anti-windup and the first search 16/20 (below).
@@ -97,6 +106,41 @@
 //!   graze at 200 mm/s and 120°/s: 1.59, 1.31, 1.23, 1.13 (more robots touching robots: 10%,
 //!   25%, 27% of robot time with 2, 3, 4).
 //!
+//! Tried later (seeds 0-9, 300 s, against 1.63, 1.61, 1.39, 1.08 unchanged; the code and the
+//! `ASYNC_*` knobs that turn each on are in commit f630ac1, e.g. `ASYNC_RETRACK=20
+//! ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test ... traffic -- --nocapture` there); none made
+//! both 3 and 4 robots faster than 2, so none was kept:
+//!
+//! - a rim told from a face inside align: a contact that has not closed two neighbouring
+//!   switches at once gives up after one failed rotation (push-track's and the search's align;
+//!   `ASYNC_RIM=1`): 0.97, 1.03, 1.17 (4 robots not run). It gives up on faces too: a turn that
+//!   loses the contact closes no pair either, and squaring up to the couch often loses it (a
+//!   lone robot's spins rose to 46% of its program time, its searches to 21%);
+//! - robots not pushing give way: the translation's force limit 60 for every motion but the
+//!   push, and so while the robot turns (`ASYNC_GIVE_WAY=60`): 0.76, 1.11, 1.03 (4 not run); a
+//!   lone robot spent 27% of its time in sonar searches;
+//! - tracking the face inside push-track: when the bumpers read the heading 20° or more further
+//!   off the face normal than the push angle (the couch has turned under the held heading),
+//!   pause, turn back to 35° in place and push on (`ASYNC_RETRACK=20`): **2.86, 3.19**, 2.27,
+//!   2.06. Every count nearly doubles and two robots beat one, but 3 and 4 stay below 2
+//!   (touching robots 23% and 20% of robot time, failed aligns 29% and 21% of program time),
+//!   and it is no longer the report's loop: a lone robot never reaches the end of its face
+//!   (0-1 contact breaks in 300 s against 7-9), it tugs the couch round a circle (its centre
+//!   2.5-3.1 m from the start, its box about 9 m²: section 7's "large workspace"). At 10° it fires
+//!   on the 45° switch alone, so it re-aims without end (one robot 0.25); at 30° only a corner's
+//!   75° reading fires it (one robot 0.89); at 20° with the push at 80 mm/s: 2.02, 2.30, 1.60,
+//!   1.50;
+//! - the push's force limit 120 instead of 180 (`ASYNC_PUSH_TORQUE=120`): 1.51, 1.40, 1.35,
+//!   0.84 (impediments per run 1.2, 12.3, 17.2, 22.6 against 0, 3.9, 4.4, 16.6: a weaker
+//!   push stalls more; two pushing at once still turn it at 3.9°/s, as at 180);
+//! - the push's speed (`ASYNC_PUSH_VEL`): at 80 mm/s 1.85, 1.56, **1.66**, 1.19 (three faster
+//!   than two, four not: touching robots 3%, 9%, 18% of robot time with 2, 3, 4, failed aligns
+//!   5%, 11%, 17% of program time); at 60 mm/s 1.57, 1.17, 1.39, 1.17; at 100 mm/s 1.84,
+//!   1.75, 1.55, 1.09; at 180 mm/s 1.12, 1.11, 1.05, 1.06. The per-seed standard deviation is
+//!   0.1-0.5°/s, so a mean of ten seeds has a standard error of 0.03-0.17°/s (0.07 and 0.08 for
+//!   2 and 3 robots unchanged): 80 mm/s's three-beat-two (1.66 ± 0.16 against 1.56 ± 0.09) is
+//!   within it, and at no speed are both 3 and 4 robots faster than 2.
+//!
 //! A weakness seen on the way, and fixed: the sonar search latched onto a robot that stood
 //! still. The servo's anti-windup of the reference shifted the halted-robot runs chaotically,
 //! and with the first search (turn to one of the echoes near the nearest) the other robot then
@@ -153,6 +197,11 @@ struct Run {
     unaligned_on_robot: u32,
     /// Clockwise rotation at the mark time, degrees.
     at_mark: Option<f64>,
+    /// The workspace (section 7: one robot alone "may require a large workspace area"): the
+    /// largest distance of the couch's centre from where it started, m.
+    drift: f64,
+    /// The area of the bounding box (world axes) the couch's centre swept, m².
+    swept: f64,
     /// Where the robots' time went and which pushes turned the couch.
     traffic: Traffic,
 }
@@ -467,6 +516,8 @@ fn reorient(
     };
     let mut furthest = 0.0f64;
     let mut last_cw = 0.0;
+    let start = run.world().pose(couch).unwrap();
+    let (mut lo, mut hi) = ([start.x, start.y], [start.x, start.y]);
     // ASYNC_WHERE=k: every k control ticks, where each robot is on the couch (diagnosis).
     let where_every: u64 = std::env::var("ASYNC_WHERE").map_or(0, |s| s.parse().unwrap());
     while run.world().time() < limit {
@@ -480,6 +531,12 @@ fn reorient(
             print_where(&run, couch, &ids, &classes, cw);
         }
         last_cw = cw;
+        let c = run.world().pose(couch).unwrap();
+        out.drift = out.drift.max((c.x - start.x).hypot(c.y - start.y));
+        (lo, hi) = (
+            [lo[0].min(c.x), lo[1].min(c.y)],
+            [hi[0].max(c.x), hi[1].max(c.y)],
+        );
         furthest = furthest.max(cw);
         out.back = out.back.max(furthest - cw);
         if out.at_mark.is_none() && run.world().time() >= mark {
@@ -509,6 +566,7 @@ fn reorient(
             phase_secs: l.traffic.phase_secs,
             ..out.traffic
         },
+        swept: (hi[0] - lo[0]) * (hi[1] - lo[1]),
         ..out
     }
 }
@@ -594,9 +652,12 @@ fn traffic_by_robot_count() {
             t.add(u);
         }
         println!(
-            "{robots} robots: {:.2}°/s over {} seeds × {limit} s",
+            "{robots} robots: {:.2}°/s over {} seeds × {limit} s; couch centre drift {:.2} m, swept {:.2} m², drift per revolution {:.2} m (means)",
             mean(runs.iter().map(|r| r.turned / r.time)),
-            runs.len()
+            runs.len(),
+            mean(runs.iter().map(|r| r.drift)),
+            mean(runs.iter().map(|r| r.swept)),
+            mean(runs.iter().map(|r| r.drift / (r.turned / 360.0).max(0.25))),
         );
         t.print(&format!("{robots} robots"));
     }
@@ -604,7 +665,7 @@ fn traffic_by_robot_count() {
 
 fn print(r: &Run) {
     println!(
-        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {} unaligned {} ({} on a robot)",
+        "seed {:2} robots {} mass {:4.1} kg: turned {:+7.1}° in {:5.0} s, goal at {:>7}, back {:5.1}°, breaks {} impediments {} grazes {}+{} missed spins {} cone {} seeks {} unaligned {} ({} on a robot); centre drift {:.2} m, swept {:.2} m²",
         r.seed,
         r.robots,
         r.mass,
@@ -620,7 +681,9 @@ fn print(r: &Run) {
         r.inside_cone,
         r.seeks,
         r.unaligned,
-        r.unaligned_on_robot
+        r.unaligned_on_robot,
+        r.drift,
+        r.swept
     );
 }
 
@@ -698,22 +761,26 @@ fn two_robots_turn_the_couch_three_revolutions_one_way() {
     }
 }
 
-/// Seconds over which the turning rate is measured for 2, 3 and 4 robots.
+/// Seconds over which the turning rate is measured for 1, 2, 3 and 4 robots.
 const RATE_WINDOW: f64 = 300.0;
-/// Clockwise turn that at least 90 % of runs with 2, 3 or 4 robots make in `RATE_WINDOW`,
-/// degrees.
+/// Clockwise turn that at least 90 % of runs with 1-4 robots make in `RATE_WINDOW`, degrees.
 const SAME_WAY_DEG: f64 = 90.0;
 
-/// Section 7: "when the same code is distributed over multiple robots, the output of the system
-/// is the same (e.g., the object rotates), but perhaps at a faster rate". What is asserted is the
-/// first part: with 3 and 4 robots running the same program the couch turns the same way,
-/// clockwise in every run and by at least `SAME_WAY_DEG` in at least 90 % of runs. The rate
-/// against the robot count is printed with its spread over the seeds, and the [`Traffic`] that
-/// explains it; it is **not** faster here (see the module docs), so that is not asserted.
+/// Section 7: "one robot alone can cause reorientations by executing (push-track), but this may
+/// require a large workspace area. When the same code is distributed over multiple robots, the
+/// output of the system is the same (e.g., the object rotates), but perhaps at a faster rate".
+/// What is asserted is the same output: with 1, 2, 3 and 4 robots running the same program the
+/// couch turns the same way, clockwise in every run and by at least `SAME_WAY_DEG` in at least
+/// 90 % of runs. Printed with their spread over the seeds, against the robot count: the rate,
+/// the [`Traffic`] that explains it, and the workspace (the couch centre's largest distance from
+/// its start, the area of the box it swept, and that distance per revolution turned). Neither
+/// is better with more robots here (see the module docs): more robots turn it no faster and
+/// move it *further* (1.42, 1.85, 2.46, 2.20 m with 1-4 robots), so neither is asserted.
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
-    for robots in [2, 3, 4] {
+    let mut drifts = Vec::new();
+    for robots in [1, 2, 3, 4] {
         let runs = over_seeds(0..10, |seed| {
             reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
         });
@@ -739,6 +806,24 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             ),
             mean(runs.iter().map(|r| r.spins_missed as f64)),
         );
+        // The workspace: the centre's largest distance from its start, per run and per
+        // revolution turned (a run that turned less than a quarter counts as a quarter).
+        let drift = mean(runs.iter().map(|r| r.drift));
+        let per_rev = |r: &Run| r.drift / (r.turned / 360.0).max(0.25);
+        let spread = |f: &dyn Fn(&Run) -> f64| {
+            let xs = runs.iter().map(f);
+            (
+                xs.clone().fold(f64::INFINITY, f64::min),
+                xs.fold(0.0, f64::max),
+            )
+        };
+        let (dlo, dhi) = spread(&|r| r.drift);
+        let (plo, phi) = spread(&per_rev);
+        println!(
+            "ASYNC-ONLINE, {robots} robots: workspace: couch centre at most {drift:.2} m from its start ({dlo:.2}-{dhi:.2}), its box {:.2} m², {:.2} m per revolution ({plo:.2}-{phi:.2})",
+            mean(runs.iter().map(|r| r.swept)),
+            mean(runs.iter().map(per_rev)),
+        );
         // Every run turns the couch clockwise; nearly all by a quarter turn or more (with four
         // robots crowding one couch a run can lose minutes to traffic: seed 9 turned 68°).
         for r in &runs {
@@ -746,11 +831,16 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
         common::experiment(
-            &format!("ASYNC-ONLINE with {robots} robots, {RATE_WINDOW} s"),
+            &format!(
+                "ASYNC-ONLINE with {robots} robot{}, {RATE_WINDOW} s",
+                if robots == 1 { "" } else { "s" }
+            ),
             runs.len(),
             far,
-            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s"),
-            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\" (not faster here)",
+            &format!(
+                "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; centre moved ≤ {drift:.2} m"
+            ),
+            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\", less workspace than one alone (neither here)",
         );
         println!(
             "ASYNC-ONLINE, {robots} robots: {far}/{} runs turned ≥ {SAME_WAY_DEG}° clockwise",
@@ -762,14 +852,20 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             runs.len()
         );
         rates.push(rate);
+        drifts.push(drift);
     }
     println!(
-        "rate against robot count: 2 → {:.2}°/s, 3 → {:.2}°/s ({:+.0}%), 4 → {:.2}°/s ({:+.0}%)",
+        "rate against robot count: 1 → {:.2}°/s, 2 → {:.2}°/s, 3 → {:.2}°/s ({:+.0}% of 2), 4 → {:.2}°/s ({:+.0}% of 2)",
         rates[0],
         rates[1],
-        100.0 * (rates[1] / rates[0] - 1.0),
         rates[2],
-        100.0 * (rates[2] / rates[0] - 1.0)
+        100.0 * (rates[2] / rates[1] - 1.0),
+        rates[3],
+        100.0 * (rates[3] / rates[1] - 1.0)
+    );
+    println!(
+        "workspace against robot count (couch centre's largest distance from its start): 1 → {:.2} m, 2 → {:.2} m, 3 → {:.2} m, 4 → {:.2} m",
+        drifts[0], drifts[1], drifts[2], drifts[3]
     );
 }
 
