@@ -31,6 +31,10 @@
 //! detector of a robot without sonar (CAMEL), and of one whose sonar was too close to the face
 //! to see it end.
 //!
+//! Where the next graze starts from after a recontact, [`off_normal`] reads from the bumpers:
+//! on a ring the contact's bearing; on a blade, which touches with its end at any angle beyond
+//! a few degrees, only a square contact can be read (section 7's transformation of the sensor).
+//!
 //! Nothing here knows the object's size: the settings alone fix how far along the face one
 //! graze moves the robot: `skim + (back_off − δ) / tan(angle)`, δ being the switches' travel
 //! (7.8 mm on TOMMY): 300 + 192 / tan 30° ≈ 633 mm with the defaults. The standoff is the
@@ -40,11 +44,11 @@
 //! standoff above it: on the converging leg the unit soon reads nothing, being too close, so a
 //! corner is seen by sonar only while the robot skims (or early in the second leg).
 
-use mobot_core::bus::{Bus, Direction, SonarRing};
+use mobot_core::bus::{BumperMask, BumperShape, Bus, Direction, SonarRing};
 use mobot_core::units::SonarId;
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
-use crate::contact::wrap;
+use crate::contact::{BumperLayout, wrap};
 use crate::push_track::Slide;
 
 /// The settings of `graze`.
@@ -130,6 +134,24 @@ impl Corner {
             self.nearest = self.nearest.min(now);
         }
         false
+    }
+}
+
+/// The heading's angle off the face normal toward `slid`, degrees, as the bumpers `pressed`
+/// read it after a recontact (where the next graze starts from), or `None` when they cannot
+/// tell. On a ring the contact's bearing is the normal's. On a blade it is not: a blade at an
+/// angle touches with its end switch whatever the angle beyond a few degrees, so the bearing
+/// reads that switch's (36.9° on CAMEL) where the graze met the face at 60°; only the blade's
+/// two ends closed together say it is square (0°). When they cannot tell, the caller's
+/// estimate stands (after a graze: the angle it converged at).
+pub fn off_normal(layout: &BumperLayout, pressed: BumperMask, slid: Slide) -> Option<f32> {
+    let side = match slid {
+        Slide::Left => 1.0,
+        Slide::Right => -1.0,
+    };
+    match layout.shape() {
+        BumperShape::Ring => layout.contact_bearing(pressed).map(|b| -side * b.0),
+        BumperShape::Blade => layout.front_pair_pressed(pressed).then_some(0.0),
     }
 }
 
