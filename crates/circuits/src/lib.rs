@@ -31,7 +31,8 @@
 //!   5.2);
 //! - [`seek`](mod@seek): `(seek)`, finding the object again by sonar after a spin found no
 //!   face: the nearest extended surface, not another robot standing still (section 5.2's
-//!   sonar wall detection);
+//!   sonar wall detection), or on a robot without sonar by touch toward where it last touched
+//!   the object ([`touch_search`](mod@touch_search));
 //! - [`protocols::async_online`](mod@protocols::async_online): Protocol ASYNC-ONLINE (section
 //!   5.2, Figure 6b): push-track, spin and graze, the same program on any number of robots,
 //!   reorienting the object one way ([`async_online()`]).
@@ -55,6 +56,7 @@ pub mod seek;
 pub mod spin;
 pub mod spr;
 pub mod steer;
+pub mod touch_search;
 
 pub use align::{AlignParams, Aligned, align, approach};
 pub use contact::{BumperLayout, Side, measure_theta};
@@ -70,10 +72,11 @@ pub use protocols::{Reading, TwoMCommunicatingParams, two_m_communicating};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use push_track::{PushTrackParams, Slide, Tracked, push_track, pushing_angle, turn_to_push};
 pub use rng::Rng;
-pub use seek::{SeekParams, seek};
+pub use seek::{SeekParams, seek, seek_toward};
 pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};
 pub use steer::{
     Compliance, Located, MAX_PATH_POINTS, Path, PathError, SteerParams, Steered, comply, hold,
     steer,
 };
+pub use touch_search::{LastContact, seek_by_touch};

@@ -182,6 +182,7 @@ impl AsyncOnlineParams {
             reach: self.seek_reach,
             rotate_vel: self.spin.align.rotate_vel * 2.0,
             align: self.spin.align,
+            ..SeekParams::default()
         }
     }
 }
