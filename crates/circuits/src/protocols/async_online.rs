@@ -47,8 +47,10 @@
 //! at most [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a
 //! turn of a right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then
 //! 120-280 mm along the next face, not on its corner). A spin that finds no face (the object
-//! moved while the robot went round) is followed by a sonar search ([`seek`]): scan the ring,
-//! turn to the nearest extended surface (not another robot standing still) and approach it.
+//! moved while the robot went round) is followed by a sonar search ([`seek`](crate::seek::seek)):
+//! scan the ring, turn to the nearest extended surface (not another robot standing still) and
+//! approach it; a robot without sonar (CAMEL) searches by touch toward where it last pushed
+//! ([`seek_toward`], [`touch_search`](crate::touch_search)).
 //!
 //! # When the object comes back
 //!
@@ -106,12 +108,13 @@ use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
 use crate::align::{AlignParams, Aligned, align};
 use crate::contact::BumperLayout;
-use crate::graze::{GrazeParams, Grazed, graze};
+use crate::graze::{self, GrazeParams, Grazed, graze};
 use crate::prim_push::{PushParams, prim_push};
 use crate::push_track::{PushTrackParams, Slide, Tracked, pushing_angle, turn_to_push};
 use crate::rng::Rng;
-use crate::seek::{SeekParams, seek};
+use crate::seek::{SeekParams, seek_toward};
 use crate::spin::{SpinParams, spin};
+use crate::touch_search::LastContact;
 
 /// The settings of ASYNC-ONLINE.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -139,9 +142,9 @@ pub struct AsyncOnlineParams {
     pub regraze: u32,
     /// The largest angle off the old face's normal at which a spin clears the corner, degrees.
     pub clear_angle: f32,
-    /// When a spin finds nothing: search by sonar ([`seek`], which turns to the nearest
-    /// extended surface and approaches it), at most this many times before trying the spin's
-    /// search again.
+    /// When a spin finds nothing: search by sonar ([`seek`](crate::seek::seek), which turns to
+    /// the nearest extended surface and approaches it; without sonar by touch, [`seek_toward`]),
+    /// at most this many times before trying the spin's search again.
     pub seek: u32,
     /// How long the search stands still at each stop so that every sonar unit has pinged, s.
     pub seek_wait: f32,
@@ -281,9 +284,18 @@ pub async fn async_online_observed<B: Bus>(
     mut on_step: impl FnMut(AsyncStep),
 ) -> Result<Infallible, MotionError<B::Error>> {
     let mut rng = Rng::new(p.seed);
+    // Where the robot last pushed the object (a robot without sonar searches there).
+    let mut last = None;
     loop {
         // 1. (push-track) until contact break or impediment
         let pushed = push_track_sensing(r, p, &mut rng).await?;
+        if pushed.aligned {
+            last = Some(LastContact::new(
+                r.odometry()?,
+                pushed.off_normal,
+                p.track.slide,
+            ));
+        }
         on_step(match pushed.ended {
             _ if !pushed.aligned => AsyncStep::Unaligned,
             Some(tracked) => AsyncStep::Tracked(tracked),
@@ -292,14 +304,15 @@ pub async fn async_online_observed<B: Bus>(
         match pushed.ended {
             // 2. if contact break then (spin)
             Some(Tracked::ContactBreak) => {
-                spin_round(r, p, pushed.off_normal, &mut rng, &mut on_step).await?
+                spin_round(r, p, pushed.off_normal, &mut last, &mut rng, &mut on_step).await?
             }
             // 3. if impediment then (graze); when it misses the face altogether, (spin)
             _ => {
                 let grazed = graze_along(r, p, pushed.off_normal, &mut on_step).await?;
                 if grazed == Grazed::PassedEnd {
                     // The graze ends running along the face, converging at its angle.
-                    spin_round(r, p, 90.0 - p.graze.angle, &mut rng, &mut on_step).await?;
+                    let off = 90.0 - p.graze.angle;
+                    spin_round(r, p, off, &mut last, &mut rng, &mut on_step).await?;
                 }
             }
         }
@@ -340,21 +353,21 @@ async fn graze_along<B: Bus>(
         if along >= p.regraze_along {
             return Ok(grazed);
         }
-        // Graze again from this contact: its bearing is the face normal's.
-        from_normal = layout
-            .contact_bearing(r.read_bumpers()?)
-            .map_or(90.0 - p.graze.angle, |b| -side * b.0)
+        // Graze again from this contact, at the angle the bumpers read (else converging's).
+        from_normal = graze::off_normal(&layout, r.read_bumpers()?, p.track.slide)
+            .unwrap_or(90.0 - p.graze.angle)
             .clamp(0.0, 90.0);
         attempt += 1;
     }
 }
 
 /// `(spin)` round the end of the face, from a heading `off_normal` degrees off its normal toward
-/// the slide side, then [`seek`] until the object is found again (see the module docs).
+/// the slide side, then [`seek_toward`] until the object is found again (see the module docs).
 async fn spin_round<B: Bus>(
     r: &Robot<B>,
     p: &AsyncOnlineParams,
     off_normal: f32,
+    last: &mut Option<LastContact>,
     rng: &mut Rng,
     on_step: &mut impl FnMut(AsyncStep),
 ) -> Result<(), MotionError<B::Error>> {
@@ -385,8 +398,11 @@ async fn spin_round<B: Bus>(
         if found {
             break;
         }
-        found = seek(r, &p.search(), rng).await?;
+        found = seek_toward(r, &p.search(), last.as_ref(), rng).await?;
         on_step(AsyncStep::Sought(found));
+    }
+    if found {
+        *last = Some(LastContact::ahead(r.odometry()?));
     }
     Ok(())
 }
