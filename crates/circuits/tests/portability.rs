@@ -17,18 +17,26 @@
 //!   the turn made off the face but at the ring's 35°, 18/20; at 39.9° but turning in place,
 //!   8/20.
 //! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s
-//!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute; asserts at
-//!   least 9/10 clockwise on each model; on main after the servo's anti-windup and the
-//!   extended-surface seek): two TOMMYs 10/10 turned it clockwise, mean 437° (1.46°/s; 260-574°),
-//!   0-5 spins per run finding nothing. Two CAMELs, with `push_track_sensing` (in
-//!   `protocols/async_online.rs`) making the blade's transformed turn (`turn_to_push`, from
-//!   `pushing_angle`): 10/10 clockwise but slowly, mean 68° (0.23°/s; 3-176°: two runs barely
-//!   moved it, 3° and 11°), 6-14 spins finding nothing (before the anti-windup: mean 98°, one run
-//!   479°; with the ring's turn in place: 8/10, mean 31°, 0.10°/s). ASYNC-ONLINE is so far
-//!   only half ported to CAMEL: about ten spins a run still find nothing (a landing with the
-//!   blade's end on the couch's corner loses the face), and the search after a missed spin is
-//!   by sonar, which CAMEL lacks (`seek` finds no echo), so a lost CAMEL drives off along its
-//!   heading.
+//!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute and a half;
+//!   asserts at least 9/10 clockwise on each model and CAMEL's mean turn at least 0.2 of
+//!   TOMMY's): two TOMMYs 10/10 turned it clockwise, mean 437° (1.46°/s; 260-574°), 0-5 spins
+//!   per run finding nothing. Two CAMELs, with `push_track_sensing` making the blade's
+//!   transformed turn, the search by touch after a missed spin (`seek_toward` on a bus without
+//!   sonar: `touch_search`, toward where the robot last pushed) and graze's blade reading of a
+//!   recontact (`graze::off_normal`): 10/10 clockwise, mean 141° (0.47°/s; 21-261°), 1-4
+//!   spins a run finding nothing: **0.32 of two TOMMYs' turn**. Without the search by touch
+//!   63°; without the graze reading 133° (its part is within the seed-to-seed spread); before
+//!   both, 68° (0.16 of TOMMY's; 6-14 spins a run finding nothing). Still not comparable to
+//!   TOMMY's. Of CAMEL's program time, 28% goes to aligns that fail (`AsyncStep::Unaligned`):
+//!   with the blade's end hanging past a corner of the couch (a ring's rim still meets the face
+//!   there, a blade's far end never does), or lost, and align's reacquire approaches (1.5 m)
+//!   take the robot further off, several metres in some runs; 16% to searches by touch that
+//!   miss and 10% to spins that miss, the couch having turned on under the other robot since
+//!   the last contact. A spin that sidestepped toward the face's middle when only the blade's
+//!   half away from the corner touched did worse (92°; the other way round 115°), and so did a
+//!   spin assuming the face had turned under the blade to 75° off the normal, as it does under
+//!   a ring (57°, with the sidestep; three runs turned the couch the wrong way): neither is
+//!   here.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
 
@@ -308,11 +316,13 @@ fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
 }
 
 /// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene: the same
-/// protocol turns the couch clockwise on both models in at least 9 of 10 runs (CAMEL far more
-/// slowly; see the module docs for why).
+/// protocol turns the couch clockwise on both models in at least 9 of 10 runs, and two CAMELs
+/// turn it at least a fifth as far as two TOMMYs on average (before the blade's search by touch
+/// and its graze reading, 0.16; see the module docs).
 #[test]
 fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
     let limit = 300.0;
+    let mut means = Vec::new();
     for spec in [RobotSpec::tommy(), RobotSpec::camel()] {
         let runs: Vec<_> = std::thread::scope(|s| {
             let spec = &spec;
@@ -360,5 +370,15 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
             "ASYNC-ONLINE on two {}s turned the couch clockwise in only {clockwise}/10 runs",
             spec.model
         );
+        means.push(mean);
     }
+    let ratio = means[1] / means[0];
+    println!(
+        "ASYNC-ONLINE, two CAMELs against two TOMMYs: mean turn {:.0}° / {:.0}° = {ratio:.2}",
+        means[1], means[0]
+    );
+    assert!(
+        ratio >= 0.2,
+        "two CAMELs turned the couch only {ratio:.2} times as far as two TOMMYs"
+    );
 }
