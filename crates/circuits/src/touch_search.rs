@@ -1,16 +1,17 @@
 //! `(seek)` for a robot without sonar (CAMEL, section 7): finding the object again by touch,
-//! from where the robot last touched it. A sonar ring looks for the object ([`seek`](crate::seek));
-//! a robot with only a bumper remembers it. When a push ends, the protocol notes the robot's
-//! odometry and the face's normal there ([`LastContact`]); when a spin then finds nothing, this
-//! search turns toward a point inside the object as it was then, [`depth`](SeekParams::touch_depth)
-//! along that normal and [`back`](SeekParams::touch_back) toward the middle of the face (the push
-//! ends at the face's end, so the remembered point is near a corner, and a line aimed at the
-//! corner itself misses it), and makes a guarded approach there. A line from outside an object
-//! to a point inside it meets the object, so while the object has not moved much the first
-//! approach touches it; when it misses (the object turned on under the other robots' pushes),
-//! the search fans out: it backs up to where it began and aims again at the same point, off by
-//! [`fan`](SeekParams::touch_fan), then twice that the other way, and so on,
-//! [`tries`](SeekParams::touch_tries) times.
+//! from where the robot last touched it. A sonar ring looks for the object
+//! ([`seek`](mod@crate::seek)); a robot with only a bumper remembers it. When a push ends, the
+//! protocol notes the robot's odometry and the face's normal there ([`LastContact`]); when a
+//! spin then finds nothing, this search turns toward a point inside the object as it was then,
+//! [`touch_depth`](SeekParams::touch_depth) along that normal and
+//! [`touch_back`](SeekParams::touch_back) toward the middle of the face (the push ends at the
+//! face's end, so the remembered point is near a corner, and a line aimed at the corner itself
+//! misses it), and makes a guarded approach there. A line from outside an object to a point
+//! inside it meets the object, so while the object has not moved much the first approach
+//! touches it; when it misses (the object turned on under the other robots' pushes), the
+//! search fans out: it backs up to where it began and aims again at the same point, off by
+//! [`touch_fan`](SeekParams::touch_fan), then twice that the other way, and so on,
+//! [`touch_tries`](SeekParams::touch_tries) times.
 //!
 //! After a push the protocol knows where along the face the robot was; after a spin or a
 //! search that found the object, only that it met a face straight ahead
