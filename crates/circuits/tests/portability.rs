@@ -35,8 +35,12 @@
 //!   the last contact. A spin that sidestepped toward the face's middle when only the blade's
 //!   half away from the corner touched did worse (92°; the other way round 115°), and so did a
 //!   spin assuming the face had turned under the blade to 75° off the normal, as it does under
-//!   a ring (57°, with the sidestep; three runs turned the couch the wrong way): neither is
-//!   here.
+//!   a ring (57°, with the sidestep; three runs turned the couch the wrong way), and so did a
+//!   blade's spin clearing 150 mm further (92°, three runs the wrong way) or 100 mm less (55°),
+//!   and the search by touch aiming deeper (800 mm along the normal, 500 back: 123°) or
+//!   shallower (500, 300: 113°): none of them is here. With ten seeds the mean moves by a few
+//!   tens of degrees from one variant to the next, so only the search by touch stands clear of
+//!   the spread.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
 
