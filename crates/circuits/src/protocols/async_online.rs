@@ -77,7 +77,7 @@
 //! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
 //! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
 //! clockwise in 20/20 runs (mean 643 s, at most 885 s; the largest turn back in any run 39°;
-//! with the servo's anti-windup and the extended-surface [`seek`](crate::seek)); without the
+//! with the servo's anti-windup and the extended-surface [`seek`](mod@crate::seek)); without the
 //! repeated graze 17/20 (before those two; seeds 0 and 4 spent 1200 s in the alternation above,
 //! with 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in
 //! 20/20 (by 111-487°, mean 324° in 300 s; with the first, nearest-echo search 16/20).
