@@ -9,6 +9,8 @@
 //! Implemented so far:
 //!
 //! - [`contact`]: the bumper reading (`measure_theta`, the relative orientation sensor);
+//! - [`bracket`](mod@bracket): the same sensor read actively, to a fraction of a degree, by
+//!   sweeping the front pair's window edge to edge ([`bracket_theta`]);
 //! - [`align`](mod@align): Figure 8's `(align)`, with its approach and seeded random reacquire;
 //! - [`prim_push`](mod@prim_push): `(prim-push)`, a force-limited push along the held heading (section 5.1);
 //! - [`spr`](mod@spr): `(SPR) = (align) ∥ (prim-push)`, equation (1), and align's rotation servo
@@ -43,6 +45,7 @@
 #![no_std]
 
 pub mod align;
+pub mod bracket;
 pub mod contact;
 pub mod graph;
 pub mod graze;
@@ -57,6 +60,7 @@ pub mod spr;
 pub mod steer;
 
 pub use align::{AlignParams, Aligned, align, approach};
+pub use bracket::{BracketParams, Window, bracket_theta, bracket_window};
 pub use contact::{BumperLayout, Side, measure_theta};
 pub use graph::{Capability, CapabilitySet, CircuitGraph, Edge, Vertex, VertexKind};
 pub use graze::{GrazeParams, Grazed, graze};
