@@ -13,18 +13,16 @@
 //! sideways by at most 150 mm. The same seeds are run with two plain SPR robots (align ∥
 //! prim-push), which have no way to move along the face.
 //!
-//! Measured (80 seeds, deterministic; 2026-12-12 on main, the servo anti-windup in, with the
-//! 150 mm step and the carried departure of the module docs): 2Mθ **71/80** (89 %) succeed,
-//! SPR 42/80. Within the window (|cof| ≤ 128 mm) 2Mθ succeeds in 41/43 runs and SPR in 40/43;
-//! beyond it, out to the ±20 % edge, 2Mθ in 30/37 and SPR in 2/37. Mean |heading change| 3.8°
-//! (2Mθ, median 2.4°) vs 7.6° (SPR, median 3.7°); mean |drift| 24 mm vs 321 mm. Seeds 0-39
-//! alone give 38/40 (the two failures: seed 13, |cof| 124 mm, stepped once, was held at ~4° and
-//! crept to 6.3°, which the ring cannot see between 3° and ~28°; seed 29 hunted, 16 steps, 6.5°
-//! at the time limit), seeds 40-79 33/40 (five held at 5.3-6.9° after one step each, one hunted,
-//! seed 78, ten steps, ending at 41°, and one turned away, seed 57, |cof| 216 mm: one robot
-//! stepped alone and its partner turned the box on, 60°). So the issue's ±20 % is met in 89 %
-//! of runs, not 95 %. Before this change (step 100 mm, the carried departure re-read at each
-//! push): 34/40 on seeds 0-39, four runs turned away at |cof| ≥ 164 mm.
+//! Measured (80 seeds, deterministic; 2026-12-12, with the active first push of the module
+//! docs: the robots square to the face by bracketing their front pair's window, push 15 mm,
+//! read θ again at rest, and step if the box turned by more than 0.5°; then Figure 12's loop on
+//! the ring): 2Mθ **76/80** (95 %) succeed, SPR 42/80. Within the window (|cof| ≤ 128 mm) 2Mθ
+//! succeeds in 41/43 runs and SPR in 40/43; beyond it, out to the ±20 % edge, 2Mθ in 35/37 and
+//! SPR in 2/37. |heading change| median 1.36° (2Mθ) vs 3.66° (SPR), mean 2.59° vs 7.57°; mean
+//! |drift| 16 mm vs 321 mm. The four failures all hunted after the first push (seeds 7, 9, 18,
+//! 29: 5-18 steps; two turned the box away, 31° and 54°, two were short of 3 m at the time
+//! limit). Before the active first push (the ring alone): 71/80, SPR 42/80, five runs held at
+//! 5.3-6.9° after one step each.
 //!
 //! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
 //! printed, then the summaries).
@@ -160,26 +158,33 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
         "section 5.1: the protocol, not the push, keeps the box straight",
     );
-    // Measured (see the module docs): 2Mθ 71/80, SPR 42/80; beyond the window 30/37 vs 2/37;
-    // mean |heading change| 3.8° vs 7.6° (one 2Mθ run turned away, 60°), mean |drift| 24 mm vs
-    // 321 mm. The bounds sit a few runs and about a quarter of each ratio below that.
-    assert!(a.ok * 20 >= 17 * n, "2Mθ: {}/{n} succeeded", a.ok);
-    assert!(a.ok >= b.ok + 10, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
+    // Measured (see the module docs): 2Mθ 76/80, SPR 42/80; beyond the window 35/37 vs 2/37;
+    // median |heading change| 1.36° vs 3.66°, mean 2.59° vs 7.57° (two 2Mθ runs turned away,
+    // 31° and 54°), mean |drift| 16 mm vs 321 mm. The bounds sit a few runs and about a third
+    // of each ratio below that.
+    assert!(a.ok * 10 >= 9 * n, "2Mθ: {}/{n} succeeded", a.ok);
+    assert!(a.ok >= b.ok + 20, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
     let beyond: Vec<&Run> = two.iter().filter(|r| r.cof.abs() > w).collect();
     let beyond_ok = beyond.iter().filter(|r| r.ok()).count();
     assert!(
-        beyond_ok * 4 >= 3 * beyond.len(),
+        beyond_ok * 20 >= 17 * beyond.len(),
         "2Mθ beyond the pair's window: {beyond_ok}/{} succeeded",
         beyond.len()
     );
     assert!(
-        1.5 * a.mean_heading <= b.mean_heading,
+        2.0 * a.mean_heading <= b.mean_heading,
         "mean |heading change|: 2Mθ {:.2}°, SPR {:.2}°",
         a.mean_heading,
         b.mean_heading
     );
     assert!(
-        b.mean_drift >= 8.0 * a.mean_drift,
+        2.0 * a.median_heading <= b.median_heading,
+        "median |heading change|: 2Mθ {:.2}°, SPR {:.2}°",
+        a.median_heading,
+        b.median_heading
+    );
+    assert!(
+        b.mean_drift >= 12.0 * a.mean_drift,
         "mean |drift|: 2Mθ {:.1} mm, SPR {:.1} mm",
         a.mean_drift,
         b.mean_drift

@@ -18,7 +18,10 @@
 //!
 //! [`two_m_theta`] is that program: θ₀ ← [`measure_theta`]; repeat: [`prim_push`] until θ(t) is
 //! not approximately θ₀, the predicate's value (the sign of θ(t) − θ₀) being the push's result;
-//! then [`shift`] left if it is positive, else right.
+//! then [`shift`] left if it is positive, else right. By default
+//! ([`fine`](TwoMThetaParams::fine)) its first push is read with the finer, active θ of
+//! [`bracket`](mod@crate::bracket) (see "The first push, read actively" below); every push
+//! after it is read from the ring, as Figure 12's loop.
 //!
 //! # What θ is, and its resolution
 //!
@@ -67,11 +70,11 @@
 //! turning, at the heading it had reached; if a later push turns it back through θ₀ and ~3°
 //! beyond, the robots step the other way. The object's line of travel is the held headings',
 //! +x, and its heading is held where the reaction left it: the ~3° resolution plus what it
-//! turned while the robots reacted (in the experiment a median of 3.8° at 15 s, quartiles
-//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (most
-//! likely their encoders' noise): up to ~2° from 15 s to the end of the 3 m, either way, and
-//! the ring cannot see it, since it reads +15° from ~3° to ~28°. That is where the remaining
-//! failures come from (see below).
+//! turned while the robots reacted (with the ring alone, a median of 3.8° at 15 s, quartiles
+//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (their
+//! encoders' scale errors, 0.3 % each): up to ~2° from 15 s to the end of the 3 m, either way,
+//! and the ring cannot see it, since it reads +15° from ~3° to ~28°. That is why the first
+//! push is read actively (see below): a lower held angle leaves room for the creep.
 //!
 //! # What the physics allows: which offsets can be held at all
 //!
@@ -87,18 +90,84 @@
 //! larger offsets a turn, once made, can only be stopped, not undone: the protocol has to stop
 //! it at the first step, near the 3° threshold.
 //!
-//! # Measured limits
+//! # The first push, read actively
 //!
-//! In tests/two_m_theta.rs: if one step does not bring the centre of friction inside the
-//! pair's window, the object keeps turning and, with the default infinite grace, the push never
-//! ends (the box turns away). A finite grace makes the robots step again on a
-//! persisting departure, but a box held straight at 4° is a persisting departure too, so the
-//! robots hunt across the window (80 seeds, step 150 mm: grace 60 mm 50/80 succeed, 150 mm
-//! 47/80, never 71/80; with the old step of 100 mm, seeds 0–19: 40 mm 13/20, 200 mm 9/20,
-//! 400 mm 10/20, never 16/20).
-//! The robots also read the departure at slightly different object angles (their held headings
-//! differ by up to 2° from their start jitter), so sometimes only one of them steps, and the
-//! other, pushing alone, turns the box on.
+//! The ring's ~3° is what the remaining failures came from. When the centre of friction lies
+//! beyond the pair's window the box turns as soon as it moves, fast (4-7°/s: one robot is
+//! stalled at its force limit and the other turns the box about it), and the two robots see the
+//! ring open at slightly different angles (their headings differ by their start jitter), so the
+//! first to step leaves the other turning the box alone. With the ring alone the box was held at
+//! a median 3.8° after the first step, and its creep afterwards (up to ~2° either way, the
+//! robots' encoder scale errors) took a fifth of those runs past 5°. For the larger offsets
+//! that creep cannot be undone (see above: the pair's window cannot be moved past the centre of
+//! friction), only a lower held angle helps.
+//!
+//! So, read with align as the report's orientation sensor ("the relative orientation sensor is
+//! implemented by using the circuit (align)"), actively: [`bracket_window`] sweeps the front
+//! pair's window edge to edge and takes its middle, the face normal to about 0.1° (tests/
+//! bracket.rs: worst 0.13° against the world's truth, the ring as it stands 12.5°). Each robot
+//! first squares its heading to that normal (so the line of pushing is the normal, and the
+//! ring's window is centred on it for both robots alike); then its first push is short,
+//! [`probe_push`](TwoMThetaParams::probe_push) (15 mm, in which the box turns by at most 15/600
+//! rad ≈ 1.4°), it waits [`probe_wait`](TwoMThetaParams::probe_wait) (1 s: its partner's push
+//! has ended or stalled too, and the box is at rest), and reads θ again by [`bracket_theta`]. A
+//! change beyond [`fine_tolerance`](TwoMThetaParams::fine_tolerance) (0.5°) is the departure,
+//! and the robot shifts by its sign; both read the same box at rest, so both shift, at ~1.4°
+//! instead of ~4°. Then Figure 12's loop on the ring, unchanged. That is
+//! [`probes`](TwoMThetaParams::probes) = 1; more short pushes did no better (below).
+//!
+//! # Measured
+//!
+//! tests/two_m_theta.rs, 80 seeds (2026-12-12, this version): 2Mθ **76/80 (95 %)** succeed, SPR
+//! 42/80. Within the window (|cof| ≤ 128 mm) 41/43 (SPR 40/43); beyond it, out to ±20 %, 35/37
+//! (SPR 2/37). |heading change| median 1.36° (quartiles 0.68-2.16°, 90th percentile 2.98°)
+//! against SPR's 3.66°; mean 2.59° vs 7.57°; mean |drift| 16 mm vs 321 mm. The four failures
+//! are all the ring loop's hunting after the first push (5-18 steps): seed 7 (|cof| 219 mm) 18
+//! steps, 0.22 m done at the time limit; seed 9 (146 mm) turned to 31°; seed 18 (78 mm) 0.55 m
+//! done, 8°; seed 29 (69 mm) turned to 54°. The ±20 % is met in 95 % of runs; it is not met
+//! with margin: one run fewer is 94 %.
+//!
+//! What was tried on the same 80 seeds (before this version, 71/80 = 89 %: five held at
+//! 5.3-6.9° after one step each, three hunted, one turned away with a robot stepping alone):
+//!
+//! - the step halving on each reversal ([`halve_on_reversal`](TwoMThetaParams::halve_on_reversal),
+//!   a binary search for the window), ring only: 71/80 (one hunting run fixed, another lost);
+//!   with the active first push: 75/80 (against 76/80 without). Kept as an option, off.
+//! - squaring to the face by [`bracket_window`] at the start, then the ring only: 70/80 (eight
+//!   runs held at 5.0-5.5°: the first step is still taken at the ring's ~3°).
+//! - θ read only actively, a full sweep every 40 mm while pushing: 9/80. A sweep takes ~1.5 s
+//!   (too slow for the first turn), turning up to 12° while pushing turns the box, and a stalled
+//!   robot never pushes the 40 mm to its next reading.
+//! - the ring every tick plus an active reading every 40 mm while a departure is carried, to
+//!   step again on creep: 66/80 with full sweeps, 64/80 with one-edge sweeps (a turn only as
+//!   large as the normal is beyond the window). The two robots' readings differ by their own
+//!   odometry's heading drift (~0.5°/√m), so a slow creep crosses the tolerance for one robot
+//!   long before the other, and the one that steps alone turns the box away.
+//! - 2 short pushes: 74/80 (with halving); 4 short pushes of 15 mm with 0.5 s waits: 62/80
+//!   (with the short push as a `'by` move then; see below).
+//!
+//! A short push made as a force-limited `'by` move (`translate().by(15).torque(70)`, ended by
+//! a stall) left many runs crawling at ~5 mm/s to the time limit, both robots pressed square and
+//! translating (1 short push: 69/80, of which five such); made as [`prim_push`] until 15 mm it
+//! does not. Why the `'by` move does that was not found.
+//!
+//! What remains: the hunting of the ring loop when a run's offset puts the pair near the edge
+//! of its window after the first step. The ring's 15° reading and the carried departure are as
+//! before (below); finite graces, other steps, settles and rearms did worse there.
+//!
+//! # Measured limits of the ring loop
+//!
+//! In tests/two_m_theta.rs (before the active first push): if one step does not bring the
+//! centre of friction inside the pair's window, the object keeps turning and, with the default
+//! infinite grace, the push never ends (the box turns away). A finite grace makes the robots
+//! step again on a persisting departure, but a box held straight at 4° is a persisting
+//! departure too, so the robots hunt across the window (80 seeds, step 150 mm: grace 60 mm
+//! 50/80 succeed, 150 mm 47/80, never 71/80; with the old step of 100 mm, seeds 0–19: 40 mm
+//! 13/20, 200 mm 9/20, 400 mm 10/20, never 16/20). Settles of 1 and 2 ticks, rearms of 10 and
+//! 40 mm and a harder back-off acceleration did no better either. The robots also read the
+//! departure at slightly different object angles (their held headings differ by up to 2° from
+//! their start jitter), so sometimes only one of them steps, and the other, pushing alone,
+//! turns the box on.
 //!
 //! # translate-left/right on a synchro drive
 //!
@@ -114,9 +183,10 @@
 //! the window's edge (`w`) to `w + step`. For the experiment's ±20 % (offsets beyond the window
 //! run from ~122 mm to 240 mm) one step does it if it is at least 240 − 122 = 118 mm and at most
 //! 2 × 122 = 244 mm; the default 150 mm lies in between (32 mm spare at 240 mm). The old 100 mm
-//! did not reach past |cof| ≈ 222 mm, and those runs turned the box away. Steps of 130 and
-//! 170 mm did worse on 80 seeds (66/80 and 69/80 against 71/80: more runs left short, or more
-//! hunting). The robots know none of these numbers, so it is a parameter.
+//! did not reach past |cof| ≈ 222 mm, and those runs turned the box away. Steps of 130, 170
+//! and 180 mm did worse on 80 seeds with the ring alone (66/80 and 69/80 against 71/80 for 130
+//! and 170: more runs left short, or more hunting). The robots know none of these numbers, so
+//! it is a parameter.
 //!
 //! # Impediments
 //!
@@ -127,16 +197,20 @@
 //! away; nothing in the protocol prevents that.
 //!
 //! [`measure_theta`]: crate::contact::measure_theta
+//! [`bracket_window`]: crate::bracket::bracket_window
+//! [`bracket_theta`]: crate::bracket::bracket_theta
 //! [`prim_push`]: crate::prim_push::prim_push
 //! [`approach`]: crate::align::approach
 
 use core::convert::Infallible;
 
 use mobot_core::bus::{Bus, Direction};
+use mobot_core::units::Seconds;
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
 
 use crate::align::{AlignParams, approach};
-use crate::contact::{BumperLayout, measure_theta};
+use crate::bracket::{BracketParams, bracket_theta, bracket_window};
+use crate::contact::{BumperLayout, measure_theta, wrap};
 use crate::prim_push::{PushParams, prim_push};
 
 /// Which way a robot steps along the face.
@@ -169,8 +243,14 @@ pub struct TwoMThetaParams {
     pub rearm: f32,
     /// How far a shift backs off the face before turning, mm.
     pub back_off: f32,
-    /// How far a shift steps along the face, mm.
+    /// How far a shift steps along the face, mm (the first step; see
+    /// [`halve_on_reversal`](TwoMThetaParams::halve_on_reversal)).
     pub step: f32,
+    /// Whether the step halves each time a shift goes the other way from the last one (a
+    /// binary search for the pair's window), down to [`min_step`](TwoMThetaParams::min_step).
+    pub halve_on_reversal: bool,
+    /// The smallest step the halving comes down to, mm.
+    pub min_step: f32,
     /// Turning speed of a shift, °/s.
     pub turn_vel: f32,
     /// Turning acceleration of a shift, °/s².
@@ -179,6 +259,20 @@ pub struct TwoMThetaParams {
     pub move_vel: f32,
     /// The approach back onto the face (its speed, press and reach).
     pub approach: AlignParams,
+    /// Whether θ is read actively ([`bracket_theta`], to a fraction of a degree, in parallel
+    /// with the push) instead of from the bumper ring as it stands (15° steps beyond ±3°).
+    pub fine: bool,
+    /// The active reading's sweep.
+    pub bracket: BracketParams,
+    /// How many short pushes read actively begin the run.
+    pub probes: u32,
+    /// How far each of them pushes, mm.
+    pub probe_push: f32,
+    /// How long the robot waits after each before reading θ, s (its partner's push ends too).
+    pub probe_wait: f32,
+    /// `approx=?` for the active reading: a turn of more than this many degrees during a
+    /// short push is a departure.
+    pub fine_tolerance: f32,
 }
 
 impl Default for TwoMThetaParams {
@@ -191,6 +285,8 @@ impl Default for TwoMThetaParams {
             rearm: 20.0,
             back_off: 40.0,
             step: 150.0,
+            halve_on_reversal: false,
+            min_step: 30.0,
             turn_vel: 90.0,
             turn_accel: 180.0,
             move_vel: 200.0,
@@ -198,6 +294,12 @@ impl Default for TwoMThetaParams {
                 reach: 300.0,
                 ..AlignParams::default()
             },
+            fine: true,
+            bracket: BracketParams::default(),
+            probes: 1,
+            probe_push: 15.0,
+            probe_wait: 1.0,
+            fine_tolerance: 0.5,
         }
     }
 }
@@ -315,14 +417,38 @@ impl Departure {
 pub async fn two_m_theta<B: Bus>(
     r: &Robot<B>,
     p: &TwoMThetaParams,
-    mut on_shift: impl FnMut(Shift),
+    on_shift: impl FnMut(Shift),
 ) -> Result<Infallible, MotionError<B::Error>> {
-    let layout = BumperLayout::of_robot(r);
+    if p.fine {
+        two_m_theta_fine(r, p, on_shift).await
+    } else {
+        two_m_theta_ring(r, p, on_shift).await
+    }
+}
+
+/// 2Mθ with θ read from the bumper ring as it stands ([`measure_theta`]).
+async fn two_m_theta_ring<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    on_shift: impl FnMut(Shift),
+) -> Result<Infallible, MotionError<B::Error>> {
     // Figure 12 starts in contact; a robot that is not yet touching presses onto the face first.
     if measure_theta(r)?.is_none() {
         approach(r, &p.approach).await?;
     }
-    // θ₀ ← (measure-theta). Without contact, the face is taken to be square ahead.
+    ring_loop(r, p, Steps::new(p), on_shift).await
+}
+
+/// θ₀ ← (measure-theta) from the ring, then Figure 12's loop for ever: push until θ(t) is not
+/// approximately θ₀ ([`Departure`]), shift by its sign, repeat.
+async fn ring_loop<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    mut steps: Steps,
+    mut on_shift: impl FnMut(Shift),
+) -> Result<Infallible, MotionError<B::Error>> {
+    let layout = BumperLayout::of_robot(r);
+    // Without contact, the face is taken to be square ahead.
     let theta0 = measure_theta(r)?.map_or(0.0, |d| d.0);
     let mut carried = 0;
     loop {
@@ -340,6 +466,113 @@ pub async fn two_m_theta<B: Bus>(
             _ => continue,
         };
         on_shift(side);
-        shift(r, p, side).await?;
+        shift(r, &steps.next(side), side).await?;
     }
+}
+
+/// θ now, from the line of pushing (`line`, an odometry heading), read actively
+/// ([`bracket_theta`]); `None` when it cannot be (no contact, or the face beyond the sweep).
+async fn read_theta<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    line: f32,
+) -> Result<Option<f32>, MotionError<B::Error>> {
+    let off = wrap(r.odometry()?.heading.0 - line);
+    Ok(bracket_theta(r, &p.bracket).await?.map(|b| off + b.0))
+}
+
+/// 2Mθ whose first pushes are short and read actively: square to the face by
+/// [`bracket_window`], then [`probes`](TwoMThetaParams::probes) times push
+/// [`probe_push`](TwoMThetaParams::probe_push) mm, wait
+/// [`probe_wait`](TwoMThetaParams::probe_wait) s, and read θ by [`bracket_theta`] with the
+/// object at rest; a turn of more than [`fine_tolerance`](TwoMThetaParams::fine_tolerance)
+/// during that push is a departure, and the robot shifts by its sign. Then the ring's loop for
+/// the rest of the way.
+async fn two_m_theta_fine<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    mut on_shift: impl FnMut(Shift),
+) -> Result<Infallible, MotionError<B::Error>> {
+    if measure_theta(r)?.is_none() {
+        approach(r, &p.approach).await?;
+    }
+    // Square to the face to a fraction of a degree: the line of pushing is then the face
+    // normal, and the ring's window (±3°) is centred on it for both robots alike.
+    if let Some(window) = bracket_window(r, &p.bracket).await? {
+        turn_by(r, p, window.normal.0).await?;
+    }
+    let line = r.odometry()?.heading.0;
+    let mut before = 0.0;
+    let mut steps = Steps::new(p);
+    for _ in 0..p.probes {
+        prim_push(r, &p.push, |s: &MotionStatus| s.distance >= p.probe_push).await?;
+        // The partner's push ends too (or has stalled): read the object at rest.
+        r.sleep(Seconds(p.probe_wait)).await?;
+        let Some(theta) = read_theta(r, p, line).await? else {
+            break;
+        };
+        let turned = theta - before;
+        before = theta;
+        if libm::fabsf(turned) > p.fine_tolerance {
+            let side = if turned > 0.0 {
+                Shift::Left
+            } else {
+                Shift::Right
+            };
+            on_shift(side);
+            shift(r, &steps.next(side), side).await?;
+            // The shift comes back to the line up to its encoder's noise; the reading after
+            // the next push is made from where it is.
+            before = match read_theta(r, p, line).await? {
+                Some(theta) => theta,
+                None => break,
+            };
+        }
+        turn_by(r, p, wrap(line - r.odometry()?.heading.0)).await?;
+    }
+    ring_loop(r, p, steps, on_shift).await
+}
+
+/// The steps of successive shifts: [`step`](TwoMThetaParams::step), halved on each reversal
+/// when [`halve_on_reversal`](TwoMThetaParams::halve_on_reversal) is set.
+struct Steps {
+    params: TwoMThetaParams,
+    last: Option<Shift>,
+    step: f32,
+}
+
+impl Steps {
+    fn new(p: &TwoMThetaParams) -> Self {
+        Steps {
+            params: *p,
+            last: None,
+            step: p.step,
+        }
+    }
+
+    /// The settings of the next shift, to `side`.
+    fn next(&mut self, side: Shift) -> TwoMThetaParams {
+        let p = &self.params;
+        if p.halve_on_reversal && self.last.is_some_and(|l| l != side) {
+            self.step = (0.5 * self.step).max(p.min_step.min(p.step));
+        }
+        self.last = Some(side);
+        TwoMThetaParams {
+            step: self.step,
+            ..*p
+        }
+    }
+}
+
+/// Turns by `by` degrees at the active reading's speed (nothing for a turn too small to matter).
+async fn turn_by<B: Bus>(
+    r: &Robot<B>,
+    p: &TwoMThetaParams,
+    by: f32,
+) -> Result<(), MotionError<B::Error>> {
+    if libm::fabsf(by) > 0.05 {
+        r.tolerate_impediments(r.rotate().by(by).vel(p.bracket.vel).accel(p.bracket.accel))
+            .await?;
+    }
+    Ok(())
 }
