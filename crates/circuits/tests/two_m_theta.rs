@@ -59,6 +59,7 @@ fn run(seed: u64, policy: Policy) -> Run {
                 .spawn(id, move |r| async move {
                     let p = TwoMThetaParams {
                         push: push_params(),
+                        fine: true,
                         ..TwoMThetaParams::default()
                     };
                     two_m_theta(&r, &p, |_| count.set(count.get() + 1)).await

@@ -18,10 +18,10 @@
 //!
 //! [`two_m_theta`] is that program: θ₀ ← [`measure_theta`]; repeat: [`prim_push`] until θ(t) is
 //! not approximately θ₀, the predicate's value (the sign of θ(t) − θ₀) being the push's result;
-//! then [`shift`] left if it is positive, else right. By default
-//! ([`fine`](TwoMThetaParams::fine)) its first push is read with the finer, active θ of
-//! [`bracket`](mod@crate::bracket) (see "The first push, read actively" below); every push
-//! after it is read from the ring, as Figure 12's loop.
+//! then [`shift`] left if it is positive, else right. With [`fine`](TwoMThetaParams::fine) set
+//! (the experiment sets it; the default is off, see the field) its first push is read with the
+//! finer, active θ of [`bracket`](mod@crate::bracket) (see "The first push, read actively"
+//! below); every push after it is read from the ring, as Figure 12's loop.
 //!
 //! # What θ is, and its resolution
 //!
@@ -126,6 +126,12 @@
 //! steps, 0.22 m done at the time limit; seed 9 (146 mm) turned to 31°; seed 18 (78 mm) 0.55 m
 //! done, 8°; seed 29 (69 mm) turned to 54°. The ±20 % is met in 95 % of runs; it is not met
 //! with margin: one run fewer is 94 %.
+//!
+//! The `push-straight` built-in (mobot-sim's scenarios/push-straight.toml: the same box with its
+//! centre of friction 150 mm off, no start jitter, the defaults) with `fine` on: 18/20 seeds
+//! reach its goal, seeds 6 and 7 time out at 120 s after 2.8 and 2.1 m (hunting), the box
+//! turned 0.4-4.7° at the end; with it off 20/20 (tests/builtin.rs). So `fine` is off by
+//! default, and the experiment turns it on.
 //!
 //! What was tried on the same 80 seeds (before this version, 71/80 = 89 %: five held at
 //! 5.3-6.9° after one step each, three hunted, one turned away with a robot stepping alone):
@@ -259,8 +265,11 @@ pub struct TwoMThetaParams {
     pub move_vel: f32,
     /// The approach back onto the face (its speed, press and reach).
     pub approach: AlignParams,
-    /// Whether θ is read actively ([`bracket_theta`], to a fraction of a degree, in parallel
-    /// with the push) instead of from the bumper ring as it stands (15° steps beyond ±3°).
+    /// Whether the first push is read actively ([`bracket_theta`], to a fraction of a degree:
+    /// see the module docs) before Figure 12's loop on the ring. Off by default: the
+    /// experiment (tests/two_m_theta.rs) turns it on; the `push-straight` built-in, which takes
+    /// the defaults, times out on 2 of its 20 seeds with it (the ring loop hunting after the
+    /// first step), against none without.
     pub fine: bool,
     /// The active reading's sweep.
     pub bracket: BracketParams,
@@ -294,7 +303,7 @@ impl Default for TwoMThetaParams {
                 reach: 300.0,
                 ..AlignParams::default()
             },
-            fine: true,
+            fine: false,
             bracket: BracketParams::default(),
             probes: 1,
             probe_push: 15.0,
