@@ -9,8 +9,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use mobot_circuits::{
-    AlignParams, AsyncOnlineParams, GrazeParams, PushParams, PushTrackParams, PusherParams, Slide,
-    SpinParams, SteerParams, TwoMThetaParams,
+    AlignParams, AsyncOnlineParams, BracketParams, GrazeParams, PushParams, PushTrackParams,
+    PusherParams, Slide, SpinParams, SteerParams, TwoMThetaParams,
 };
 
 use crate::errors::invalid;
@@ -321,7 +321,21 @@ fn two_m_theta(f: &mut Fields<'_>, p: &mut TwoMThetaParams) -> PyResult<()> {
     f.num("turn_vel", &mut p.turn_vel)?;
     f.num("turn_accel", &mut p.turn_accel)?;
     f.num("move_vel", &mut p.move_vel)?;
-    f.nested("approach", &mut p.approach, align as Read<'_, _>)
+    f.nested("approach", &mut p.approach, align as Read<'_, _>)?;
+    f.flag("halve_on_reversal", &mut p.halve_on_reversal)?;
+    f.num("min_step", &mut p.min_step)?;
+    f.flag("fine", &mut p.fine)?;
+    f.nested("bracket", &mut p.bracket, bracket as Read<'_, _>)?;
+    f.count("probes", &mut p.probes)?;
+    f.num("probe_push", &mut p.probe_push)?;
+    f.num("probe_wait", &mut p.probe_wait)?;
+    f.num("fine_tolerance", &mut p.fine_tolerance)
+}
+
+fn bracket(f: &mut Fields<'_>, p: &mut BracketParams) -> PyResult<()> {
+    f.num("vel", &mut p.vel)?;
+    f.num("accel", &mut p.accel)?;
+    f.num("reach", &mut p.reach)
 }
 
 fn async_online(f: &mut Fields<'_>, p: &mut AsyncOnlineParams) -> PyResult<()> {

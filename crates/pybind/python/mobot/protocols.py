@@ -47,7 +47,9 @@ def two_m_theta(r: Robot) -> None:
 
 def two_m_theta_with(**params: Any) -> Program:
     """Protocol 2Mθ with settings ``TwoMThetaParams`` (push={...}, tolerance, settle, grace,
-    rearm, back_off, step, turn_vel, turn_accel, move_vel, approach={...})."""
+    rearm, back_off, step, turn_vel, turn_accel, move_vel, approach={...}, halve_on_reversal,
+    min_step, fine, bracket={vel, accel, reach}, probes, probe_push, probe_wait,
+    fine_tolerance)."""
     return _with("two-m-theta", params)
 
 
