@@ -151,7 +151,10 @@ mod tests {
         let last = LastContact::new(pose, 40.0, Slide::Left);
         assert!((last.normal - 90.0).abs() < 1e-4, "{last:?}");
         let [x, y] = last.target(600.0, 400.0);
-        assert!((x - 500.0).abs() < 1e-3 && (y - 550.0).abs() < 1e-3, "({x}, {y})");
+        assert!(
+            (x - 500.0).abs() < 1e-3 && (y - 550.0).abs() < 1e-3,
+            "({x}, {y})"
+        );
         let [x, y] = LastContact::ahead(pose).target(600.0, 400.0);
         let h = 130.0f32.to_radians();
         assert!((x - (100.0 + 600.0 * h.cos())).abs() < 1e-3, "{x}");
