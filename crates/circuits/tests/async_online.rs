@@ -141,6 +141,12 @@
 //!   2 and 3 robots unchanged): 80 mm/s's three-beat-two (1.66 ± 0.16 against 1.56 ± 0.09) is
 //!   within it, and at no speed are both 3 and 4 robots faster than 2.
 //!
+//! Nor is it the start: over 1200 s instead of 300 (seeds 0-7, unchanged protocol, `ASYNC_SEEDS=0..8
+//! ASYNC_LIMIT=1200 cargo test ... traffic -- --nocapture`, about 5 min) the rates are 1.57, 1.69,
+//! 1.55, 1.28°/s with 1, 2, 3, 4 robots (3 robots 8 % below 2, 4 robots 24 %), and failed aligns
+//! take 6 %, 9 %, 22 %, 24 % of program time: the crowding persists once the starting contacts
+//! are forgotten.
+//!
 //! A weakness seen on the way, and fixed: the sonar search latched onto a robot that stood
 //! still. The servo's anti-windup of the reference shifted the halted-robot runs chaotically,
 //! and with the first search (turn to one of the echoes near the nearest) the other robot then
@@ -838,7 +844,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             runs.len(),
             far,
             &format!(
-                "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; centre moved ≤ {drift:.2} m"
+                "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; couch centre at most {drift:.2} m from its start (mean)"
             ),
             "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\", less workspace than one alone (neither here)",
         );
