@@ -168,9 +168,7 @@ use mobot_core::bus::{Axis, BumperRing};
 use mobot_core::tasks::{Either, race};
 use mobot_core::units::Seconds;
 use mobot_sim::runner::{RobotId, Runner};
-use mobot_sim::{
-    BodyId, COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig,
-};
+use mobot_sim::{BodyId, COUCH_SIZE, Pose, ROBOT_DIAMETER, RobotSpec};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 /// The goal: three complete revolutions, one sense (clockwise: the robots slide left).
@@ -405,24 +403,10 @@ fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
     let mut pick = Rng::new(seed ^ 0xA5_0411);
     let mass = pick.uniform(20.0, 30.0) as f64;
     let couch_heading = pick.uniform(-180.0, 180.0) as f64;
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, CONTROL_HZ).unwrap();
-    let couch_pose = Pose {
-        x: 0.0,
-        y: 0.0,
-        theta: couch_heading.to_radians(),
-    };
-    let couch = run
-        .world_mut()
-        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), couch_pose)
-        .unwrap();
+    let (mut run, couch) = common::couch_scene(seed, mass, couch_heading.to_radians());
     let mut ids = Vec::new();
     for (i, (c, normal)) in start_contacts(&mut pick, robots).into_iter().enumerate() {
-        let (s, co) = couch_pose.theta.sin_cos();
+        let (s, co) = couch_heading.to_radians().sin_cos();
         let jitter = pick.uniform(-5.0, 5.0) as f64;
         let pose = Pose {
             x: co * c[0] - s * c[1],

@@ -230,8 +230,7 @@ fn push_track_runs_on_every_model() {
 /// how many spins found nothing.
 fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
     use mobot_circuits::{AsyncOnlineParams, AsyncStep, async_online_observed};
-    use mobot_sim::runner::Runner;
-    use mobot_sim::{COUCH_SIZE, ObjectSpec, Shape, World, WorldConfig};
+    use mobot_sim::COUCH_SIZE;
     let half_width = match spec.chassis {
         Chassis::Disc { radius } => radius,
         Chassis::Rectangle { width, .. } => width / 2.0,
@@ -239,21 +238,7 @@ fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
     let mut pick = Rng::new(seed ^ 0xA5_0411);
     let mass = pick.uniform(20.0, 30.0) as f64;
     let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let couch_pose = Pose {
-        x: 0.0,
-        y: 0.0,
-        theta: heading,
-    };
-    let couch = run
-        .world_mut()
-        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), couch_pose)
-        .unwrap();
+    let (mut run, couch) = common::couch_scene(seed, mass, heading);
     let ([a, b], (sin, cos)) = (COUCH_SIZE, heading.sin_cos());
     let mut starts: Vec<([f64; 2], f64)> = Vec::new();
     while starts.len() < 2 {

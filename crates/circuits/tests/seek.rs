@@ -12,14 +12,13 @@
 //! nothing. A few seconds (`cargo test -p mobot-circuits --test seek -- --nocapture`;
 //! `SEEK_TRACE=1` prints where each seeker ended).
 
+mod common;
+
 use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{AsyncOnlineParams, Rng, SeekParams, seek};
-use mobot_sim::runner::Runner;
-use mobot_sim::{
-    COUCH_SIZE, ObjectSpec, Pose, ROBOT_DIAMETER, RobotSpec, Shape, World, WorldConfig,
-};
+use mobot_sim::{COUCH_SIZE, Pose, ROBOT_DIAMETER, RobotSpec};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 /// Simulated seconds allowed for one search (scan, turn, approach of at most a metre and a half).
@@ -50,20 +49,7 @@ fn first_search() -> SeekParams {
 /// Runs one search on the seeded scene; returns what the seeker touches at the end.
 fn search(seed: u64, p: SeekParams) -> Touched {
     let mut pick = Rng::new(seed ^ 0x5EE6);
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let couch = run
-        .world_mut()
-        .add_object(
-            "couch",
-            &ObjectSpec::new(Shape::Couch, 25.0),
-            Pose::default(),
-        )
-        .unwrap();
+    let (mut run, couch) = common::couch_scene(seed, 25.0, 0.0);
     // The standing robot: at the long face (y = −hb), anywhere along its middle two thirds.
     let [a, b] = COUCH_SIZE;
     let (ha, hb) = (a / 2.0, b / 2.0);

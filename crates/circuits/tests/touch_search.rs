@@ -13,13 +13,14 @@
 //! aims well inside it. A few seconds (`cargo test -p mobot-circuits --test touch_search --
 //! --nocapture`).
 
+mod common;
+
 use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{AsyncOnlineParams, LastContact, Rng, Slide, approach, seek, seek_toward};
 use mobot_core::bus::Direction;
-use mobot_sim::runner::Runner;
-use mobot_sim::{COUCH_SIZE, ObjectSpec, Pose, RobotSpec, Shape, World, WorldConfig};
+use mobot_sim::{COUCH_SIZE, Pose, RobotSpec};
 
 /// Simulated seconds allowed for the wander and one search.
 const LIMIT: f64 = 120.0;
@@ -37,20 +38,7 @@ enum Search {
 /// distance from the couch's outline at the end, metres.
 fn lost_and_found(seed: u64, search: Search) -> (bool, f64) {
     let mut pick = Rng::new(seed ^ 0x70C4);
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let couch = run
-        .world_mut()
-        .add_object(
-            "couch",
-            &ObjectSpec::new(Shape::Couch, 25.0),
-            Pose::default(),
-        )
-        .unwrap();
+    let (mut run, couch) = common::couch_scene(seed, 25.0, 0.0);
     let [a, b] = COUCH_SIZE;
     let (ha, hb) = (a / 2.0, b / 2.0);
     // At the long face y = −hb, facing it (+y) turned `off` counter-clockwise: sliding left,

@@ -68,6 +68,27 @@ pub fn box_and_robot(
     (run, boxed, robot)
 }
 
+/// A seeded runner (1 kHz physics, 100 Hz control) with only a couch (`Shape::Couch`) of `mass`
+/// kg, its centre at the origin, turned `heading` radians.
+pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
+    let world = World::new(WorldConfig {
+        seed,
+        ..WorldConfig::default()
+    })
+    .unwrap();
+    let mut run = Runner::new(world, 100.0).unwrap();
+    let pose = Pose {
+        x: 0.0,
+        y: 0.0,
+        theta: heading,
+    };
+    let couch = run
+        .world_mut()
+        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), pose)
+        .unwrap();
+    (run, couch)
+}
+
 /// Prints one row of `EXPERIMENTS.md`: `scripts/experiments` reruns the experiments and collects
 /// these lines (tab-separated, so the texts may hold commas) into its table.
 pub fn experiment(name: &str, trials: usize, successes: usize, figure: &str, claim: &str) {
