@@ -6,7 +6,7 @@
 //! | --- | --- | --- |
 //! | `align` | `align`, then optionally `prim-push` along the squared heading | `approach_vel`, `rotate_vel`, `reach`, `push` (mm, 0: none), `vel`, `torque` |
 //! | `push-track` | one `push-track` | `angle`, `slide`, `vel`, `accel`, `torque`, `approach_vel`, `rotate_vel` |
-//! | `two-m-theta` | Protocol 2Mθ, for ever | `vel`, `accel`, `torque`, `step`, `tolerance` |
+//! | `two-m-theta` | Protocol 2Mθ, for ever | `vel`, `accel`, `torque`, `step`, `tolerance`, `fine` (true/false) |
 //! | `async-online` | ASYNC-ONLINE, for ever | none |
 //! | `pusher` | the Pusher, for ever | `vel`, `accel`, `torque` |
 //! | `steerer` | the Steerer along `path` (world mm), told its start pose; ends at the path's end | `path` |
@@ -131,6 +131,7 @@ pub fn spawn(
                 push: push_params(&p, d.push),
                 step: p.step.map_or(d.step, |s| s as f32),
                 tolerance: p.tolerance.map_or(d.tolerance, |t| t as f32),
+                fine: p.fine.unwrap_or(d.fine),
                 ..d
             };
             runner.spawn(

@@ -119,6 +119,9 @@ pub struct Params {
     pub step: Option<f64>,
     /// 2Mθ's `approx=?` tolerance, degrees.
     pub tolerance: Option<f64>,
+    /// 2Mθ's first push read actively (`TwoMThetaParams::fine`: square to the face by the
+    /// bracket sensor, a short push, θ read again at rest).
+    pub fine: Option<bool>,
     /// The role a `pusher-steerer` robot starts in.
     pub role: Option<RoleEntry>,
 }
@@ -158,7 +161,7 @@ impl Program {
                 "approach_vel",
                 "rotate_vel",
             ],
-            Program::TwoMTheta => &["vel", "accel", "torque", "step", "tolerance"],
+            Program::TwoMTheta => &["vel", "accel", "torque", "step", "tolerance", "fine"],
             Program::Pusher => &["vel", "accel", "torque"],
             Program::Steerer => &["path"],
             Program::PusherSteerer => &["role", "plan"],
@@ -513,6 +516,7 @@ mod raw {
         pub slide: Option<Spanned<SlideEntry>>,
         pub step: Option<Spanned<f64>>,
         pub tolerance: Option<Spanned<f64>>,
+        pub fine: Option<Spanned<bool>>,
         pub role: Option<Spanned<RoleEntry>>,
         pub plan: Option<Spanned<Vec<Vec<[f64; 2]>>>>,
     }
@@ -866,6 +870,12 @@ impl Check<'_> {
             }
             s => s.as_ref().map(|s| *s.get_ref()),
         };
+        let fine = match &p.fine {
+            Some(f) if !takes.contains(&"fine") => {
+                return self.fail(f.span(), not_taken("fine", program));
+            }
+            f => f.as_ref().map(|f| *f.get_ref()),
+        };
         let role = match &p.role {
             Some(r) if !takes.contains(&"role") => {
                 return self.fail(r.span(), not_taken("role", program));
@@ -890,6 +900,7 @@ impl Check<'_> {
             slide,
             step: num("step", &p.step, 1.0, SIZE.1, "millimetres")?,
             tolerance: num("tolerance", &p.tolerance, 0.1, 90.0, "degrees")?,
+            fine,
             role,
         })
     }

@@ -288,6 +288,43 @@ fn bad_values_name_the_key() {
 }
 
 #[test]
+fn fine_is_a_flag_of_two_m_theta_only() {
+    let two_m = |params: &str| {
+        GOOD.replacen(
+            "program = \"steerer\"\n[robot.params]\npath = [[0, 0], [5000, 0]]",
+            &format!("program = \"two-m-theta\"\n[robot.params]\n{params}"),
+            1,
+        )
+    };
+    for (params, fine) in [
+        ("fine = true", Some(true)),
+        ("fine = false", Some(false)),
+        ("step = 150.0", None),
+    ] {
+        let s = scenario::parse("good.toml", &two_m(params)).unwrap();
+        assert_eq!(s.robots[1].program, Program::TwoMTheta);
+        assert_eq!(s.robots[1].params.fine, fine, "{params}");
+    }
+    for (text, says) in [
+        (two_m("fine = 1"), "invalid type"),
+        (two_m("fine = \"yes\""), "invalid type"),
+        (
+            GOOD.replacen(
+                "path = [[0, 0], [5000, 0]]",
+                "path = [[0, 0], [5000, 0]]\nfine = true",
+                1,
+            ),
+            "`fine` is not a parameter of steerer",
+        ),
+    ] {
+        let e = scenario::parse("my-scenario.toml", &text).expect_err(says);
+        assert_eq!(e.key, "robot[1].params.fine", "{e}");
+        assert!(e.message.contains(says), "{e}");
+        assert_eq!(e.line, line_of(&text, "fine = "), "{e}");
+    }
+}
+
+#[test]
 fn missing_keys_that_a_shape_or_program_needs() {
     let (e, _) = error("size = [600, 400]\n", "");
     assert!(e.message.contains("a box needs `size"), "{e}");

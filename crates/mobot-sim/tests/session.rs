@@ -428,3 +428,35 @@ fn a_name_that_is_neither_a_builtin_nor_a_file_says_so() {
     assert!(e.message.contains("cannot read"), "{e}");
     assert_eq!(e.file, "/no/such/file.toml");
 }
+
+/// The largest |heading| of push-straight's robots, true, degrees, over its first `ticks`.
+fn largest_turn(text: &str, ticks: u64) -> f64 {
+    let mut s = Session::from_text("push-straight.toml", text, None).unwrap();
+    let bodies: Vec<_> = s
+        .runner()
+        .robots()
+        .map(|r| s.runner().body(r).unwrap())
+        .collect();
+    let mut most: f64 = 0.0;
+    for _ in 0..ticks {
+        s.step().unwrap();
+        for &b in &bodies {
+            let theta = s.runner().world().pose(b).unwrap().theta;
+            most = most.max(theta.to_degrees().abs());
+        }
+    }
+    most
+}
+
+#[test]
+fn fine_in_a_scenario_file_reaches_two_m_theta() {
+    // With `fine`, 2Mθ first brackets the face normal: it turns until the front pair opens,
+    // beyond the ±3° window; without it the heading is held for the push.
+    let text = mobot_sim::builtin::builtin("push-straight").unwrap().toml;
+    let fine = text.replace("torque = 70.0", "torque = 70.0\nfine = true");
+    assert_eq!(fine.matches("fine = true").count(), 2);
+    let (held, bracketed) = (largest_turn(text, 200), largest_turn(&fine, 200));
+    println!("largest turn in 2 s: held {held:.2}°, with fine {bracketed:.2}°");
+    assert!(held < 1.0, "held heading turned {held}°");
+    assert!(bracketed > 2.5, "bracketing turned only {bracketed}°");
+}
