@@ -21,18 +21,11 @@ fn approach_and_align(seed: u64) -> Run {
     let mut pick = Rng::new(seed ^ 0xA11E);
     let theta0 = pick.uniform(-60.0, 60.0) as f64;
     let offset = pick.uniform(-0.3, 0.3) as f64;
-    // 200 kg: 981 N of floor friction, far beyond TOMMY's 180 N, so the face stays put.
-    let (mut run, face, id) = common::box_and_tommy(
+    let (mut run, face, id) = common::fixed_face(
         seed,
-        [0.6, 1.5],
-        200.0,
+        &RobotSpec::tommy(),
         Pose {
-            x: 0.8,
-            y: 0.0,
-            theta: 0.0,
-        },
-        Pose {
-            x: 0.5 - 0.3 - R,
+            x: common::FIXED_FACE_X - 0.3 - R,
             y: offset,
             theta: theta0.to_radians(),
         },

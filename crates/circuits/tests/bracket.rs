@@ -31,18 +31,11 @@ fn read(seed: u64) -> Reading {
     let mut pick = Rng::new(seed ^ 0xB7AC);
     let off = pick.uniform(-6.0, 6.0) as f64;
     let offset = pick.uniform(-0.3, 0.3) as f64;
-    // 200 kg: far beyond TOMMY's force, so the face stays put while the robot turns on it.
-    let (mut run, face, id) = common::box_and_tommy(
+    let (mut run, face, id) = common::fixed_face(
         seed,
-        [0.6, 1.5],
-        200.0,
+        &RobotSpec::tommy(),
         Pose {
-            x: 0.8,
-            y: 0.0,
-            theta: 0.0,
-        },
-        Pose {
-            x: 0.5 - R - 0.0005,
+            x: common::FIXED_FACE_X - R - 0.0005,
             y: offset,
             theta: off.to_radians(),
         },

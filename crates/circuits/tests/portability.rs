@@ -77,18 +77,11 @@ fn align_once(spec: &RobotSpec, seed: u64) -> (Option<Aligned>, f64, f64) {
     let mut pick = Rng::new(seed ^ 0xA11E);
     let theta0 = pick.uniform(-60.0, 60.0) as f64;
     let offset = pick.uniform(-0.3, 0.3) as f64;
-    let (mut run, face, id) = common::box_and_robot(
+    let (mut run, face, id) = common::fixed_face(
         seed,
-        [0.6, 1.5],
-        200.0,
-        Pose {
-            x: 0.8,
-            y: 0.0,
-            theta: 0.0,
-        },
         spec,
         Pose {
-            x: 0.5 - 0.3 - reach(spec),
+            x: common::FIXED_FACE_X - 0.3 - reach(spec),
             y: offset,
             theta: theta0.to_radians(),
         },

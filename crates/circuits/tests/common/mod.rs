@@ -68,6 +68,21 @@ pub fn box_and_robot(
     (run, boxed, robot)
 }
 
+/// The face x of [`fixed_face`]'s box, metres (its normal +x, into the box).
+pub const FIXED_FACE_X: f64 = 0.5;
+
+/// A seeded runner with a 600 × 1500 mm box of 200 kg, its face at x = [`FIXED_FACE_X`] (981 N
+/// of floor friction, far beyond any robot's force, so the face stays put), and `spec` at
+/// `robot_pose`.
+pub fn fixed_face(seed: u64, spec: &RobotSpec, robot_pose: Pose) -> (Runner, BodyId, RobotId) {
+    let box_pose = Pose {
+        x: FIXED_FACE_X + 0.3,
+        y: 0.0,
+        theta: 0.0,
+    };
+    box_and_robot(seed, [0.6, 1.5], 200.0, box_pose, spec, robot_pose)
+}
+
 /// A seeded runner (1 kHz physics, 100 Hz control) with only a couch (`Shape::Couch`) of `mass`
 /// kg, its centre at the origin, turned `heading` radians.
 pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
