@@ -155,7 +155,9 @@
 //! A short push made as a force-limited `'by` move (`translate().by(15).torque(70)`, ended by
 //! a stall) left many runs crawling at ~5 mm/s to the time limit, both robots pressed square and
 //! translating (1 short push: 69/80, of which five such); made as [`prim_push`] until 15 mm it
-//! does not. Why the `'by` move does that was not found.
+//! does not. Why the `'by` move does that was not found; not the move by itself: one such
+//! move from the experiment's start (seeds 0-5) ends after 15 mm in 0.77-0.84 s when both
+//! robots make it, and stalls after 0.2 s (its debounce) when one makes it alone.
 //!
 //! What remains: the hunting of the ring loop when a run's offset puts the pair near the edge
 //! of its window after the first step. The ring's 15° reading and the carried departure are as
