@@ -76,11 +76,11 @@ pub use protocols::{Reading, TwoMCommunicatingParams, two_m_communicating};
 pub use protocols::{Shift, TwoMThetaParams, shift, two_m_theta};
 pub use push_track::{PushTrackParams, Slide, Tracked, push_track, pushing_angle, turn_to_push};
 pub use rng::Rng;
-pub use seek::{SeekParams, seek, seek_toward};
+pub use seek::{SeekParams, seek};
 pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};
 pub use steer::{
     Compliance, Located, MAX_PATH_POINTS, Path, PathError, SteerParams, Steered, comply, hold,
     steer,
 };
-pub use touch_search::{LastContact, seek_by_touch};
+pub use touch_search::{LastContact, seek_by_touch, seek_toward};

@@ -28,7 +28,6 @@ use mobot_core::{MotionError, Robot};
 use crate::align::{AlignParams, approach};
 use crate::contact::wrap;
 use crate::rng::Rng;
-use crate::touch_search::{LastContact, seek_by_touch};
 
 /// The most sonar units the search reads.
 const MAX_UNITS: usize = 32;
@@ -65,9 +64,9 @@ pub struct SeekParams {
     /// The approach (its `approach_vel` and `press`; its reach is the echo's range plus 400 mm,
     /// at most [`reach`](SeekParams::reach)).
     pub align: AlignParams,
-    /// Without sonar ([`seek_by_touch`]): how far along the last contact's face normal from the
-    /// robot's position then the search aims, mm (the robot's front and some way into the
-    /// object).
+    /// Without sonar ([`seek_by_touch`](crate::touch_search::seek_by_touch)): how far along
+    /// the last contact's face normal from the robot's position then the search aims, mm (the
+    /// robot's front and some way into the object).
     pub touch_depth: f32,
     /// Without sonar: how far back along the face toward its middle the search aims, mm.
     pub touch_back: f32,
@@ -111,24 +110,6 @@ impl Default for SeekParams {
 struct Reading {
     bearing: f32,
     range: Option<f32>,
-}
-
-/// `(seek)` on any robot: by sonar ([`seek`]) on a robot that has some, else by touch toward
-/// where it last touched the object ([`seek_by_touch`]; nothing to go on without `last`: `false`).
-/// Returns whether it touched anything.
-pub async fn seek_toward<B: Bus>(
-    r: &Robot<B>,
-    p: &SeekParams,
-    last: Option<&LastContact>,
-    rng: &mut Rng,
-) -> Result<bool, MotionError<B::Error>> {
-    if r.with_bus(|bus| bus.sonar_count()) > 0 {
-        return seek(r, p, rng).await;
-    }
-    match last {
-        Some(last) => seek_by_touch(r, p, last).await,
-        None => Ok(false),
-    }
 }
 
 /// `(seek)`: scans the sonar ring, turns toward the nearest extended surface (or, when there is

@@ -23,13 +23,14 @@
 //! 9/20 before (`tests/touch_search.rs`); in ASYNC-ONLINE two CAMELs turn the couch 141° in
 //! 300 s on average (seeds 0-9), 63° without this search (`tests/portability.rs`).
 
-use mobot_core::bus::{Direction, Pose};
+use mobot_core::bus::{Bus, Direction, Pose, SonarRing};
 use mobot_core::{MotionError, Robot};
 
 use crate::align::{AlignParams, approach};
 use crate::contact::wrap;
 use crate::push_track::Slide;
-use crate::seek::SeekParams;
+use crate::rng::Rng;
+use crate::seek::{SeekParams, seek};
 
 /// Where the robot last touched the object, in its odometry frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,9 +90,27 @@ impl LastContact {
     }
 }
 
+/// `(seek)` on any robot: by sonar ([`seek`]) on a robot that has some, else by touch toward
+/// where it last touched the object ([`seek_by_touch`]; nothing to go on without `last`: `false`).
+/// Returns whether it touched anything.
+pub async fn seek_toward<B: Bus>(
+    r: &Robot<B>,
+    p: &SeekParams,
+    last: Option<&LastContact>,
+    rng: &mut Rng,
+) -> Result<bool, MotionError<B::Error>> {
+    if r.with_bus(|bus| bus.sonar_count()) > 0 {
+        return seek(r, p, rng).await;
+    }
+    match last {
+        Some(last) => seek_by_touch(r, p, last).await,
+        None => Ok(false),
+    }
+}
+
 /// The search by touch toward `last` (see the module docs): returns whether it touched
 /// anything.
-pub async fn seek_by_touch<B: mobot_core::bus::Bus>(
+pub async fn seek_by_touch<B: Bus>(
     r: &Robot<B>,
     p: &SeekParams,
     last: &LastContact,

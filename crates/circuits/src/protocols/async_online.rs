@@ -118,9 +118,9 @@ use crate::graze::{self, GrazeParams, Grazed, graze};
 use crate::prim_push::{PushParams, prim_push};
 use crate::push_track::{PushTrackParams, Slide, Tracked, pushing_angle, turn_to_push};
 use crate::rng::Rng;
-use crate::seek::{SeekParams, seek_toward};
+use crate::seek::SeekParams;
 use crate::spin::{SpinParams, spin};
-use crate::touch_search::LastContact;
+use crate::touch_search::{LastContact, seek_toward};
 
 /// The settings of ASYNC-ONLINE.
 #[derive(Clone, Copy, Debug, PartialEq)]
