@@ -145,10 +145,7 @@ impl Corner {
 /// two ends closed together say it is square (0°). When they cannot tell, the caller's
 /// estimate stands (after a graze: the angle it converged at).
 pub fn off_normal(layout: &BumperLayout, pressed: BumperMask, slid: Slide) -> Option<f32> {
-    let side = match slid {
-        Slide::Left => 1.0,
-        Slide::Right => -1.0,
-    };
+    let side = slid.sign();
     match layout.shape() {
         BumperShape::Ring => layout.contact_bearing(pressed).map(|b| -side * b.0),
         BumperShape::Blade => layout.front_pair_pressed(pressed).then_some(0.0),
@@ -176,10 +173,7 @@ pub async fn graze<B: Bus>(
 ) -> Result<Grazed, MotionError<B::Error>> {
     // Turning toward the slide side is counter-clockwise when sliding left; the face is then on
     // the robot's right.
-    let toward = match slid {
-        Slide::Left => 1.0,
-        Slide::Right => -1.0,
-    };
+    let toward = slid.sign();
     let turn = |by: f32| r.tolerate_impediments(r.rotate().by(by).vel(p.rotate_vel));
     // Square to the face, back off, and turn to run along it.
     turn(-toward * from_normal).await?;

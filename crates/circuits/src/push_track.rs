@@ -58,6 +58,17 @@ pub enum Slide {
     Right,
 }
 
+impl Slide {
+    /// The slide side as a sense of rotation from the heading: `1` for left (counter-clockwise),
+    /// `-1` for right.
+    pub fn sign(self) -> f32 {
+        match self {
+            Slide::Left => 1.0,
+            Slide::Right => -1.0,
+        }
+    }
+}
+
 /// The settings of `push_track`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PushTrackParams {

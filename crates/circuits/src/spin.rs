@@ -48,10 +48,7 @@ pub async fn spin<B: Bus>(
     p: &SpinParams,
 ) -> Result<bool, MotionError<B::Error>> {
     // The object is on the side opposite the slide: turn that way (clockwise after sliding left).
-    let toward = match slid {
-        Slide::Left => -1.0,
-        Slide::Right => 1.0,
-    };
+    let toward = -slid.sign();
     r.tolerate_impediments(r.translate().by(p.clear).vel(p.align.approach_vel))
         .await?;
     r.tolerate_impediments(r.rotate().by(toward * p.turn).vel(p.align.rotate_vel * 2.0))

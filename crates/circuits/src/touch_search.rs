@@ -48,10 +48,7 @@ impl LastContact {
     /// The contact of a robot at `pose` whose heading is `off_normal` degrees off the face
     /// normal toward `slid`, the side it slides to (as push-track leaves it).
     pub fn new(pose: Pose, off_normal: f32, slid: Slide) -> LastContact {
-        let side = match slid {
-            Slide::Left => 1.0,
-            Slide::Right => -1.0,
-        };
+        let side = slid.sign();
         // The normal lies away from the slide side of the heading; the middle a right angle
         // further round.
         let normal = wrap(pose.heading.0 - side * off_normal);

@@ -116,7 +116,7 @@ use crate::align::{AlignParams, Aligned, align};
 use crate::contact::BumperLayout;
 use crate::graze::{self, GrazeParams, Grazed, graze};
 use crate::prim_push::{PushParams, prim_push};
-use crate::push_track::{PushTrackParams, Slide, Tracked, pushing_angle, turn_to_push};
+use crate::push_track::{PushTrackParams, Tracked, pushing_angle, turn_to_push};
 use crate::rng::Rng;
 use crate::seek::SeekParams;
 use crate::spin::{SpinParams, spin};
@@ -336,10 +336,7 @@ async fn graze_along<B: Bus>(
     off_normal: f32,
     on_step: &mut impl FnMut(AsyncStep),
 ) -> Result<Grazed, MotionError<B::Error>> {
-    let side = match p.track.slide {
-        Slide::Left => 1.0,
-        Slide::Right => -1.0,
-    };
+    let side = p.track.slide.sign();
     let layout = BumperLayout::of_robot(r);
     let mut from_normal = off_normal;
     let mut attempt = 0;
@@ -381,10 +378,7 @@ async fn spin_round<B: Bus>(
     // the object has turned far off the normal would clear the corner sideways, along the old
     // face, and come back to the corner), then turn square to the next face.
     let clear_off = off_normal.min(p.clear_angle);
-    let side = match p.track.slide {
-        Slide::Left => 1.0,
-        Slide::Right => -1.0,
-    };
+    let side = p.track.slide.sign();
     if off_normal > clear_off {
         r.tolerate_impediments(
             r.rotate()
@@ -446,10 +440,7 @@ pub async fn push_track_sensing<B: Bus>(
     if align(r, &t.align, rng).await? == Aligned::Failed {
         return Ok(not_found);
     }
-    let side = match t.slide {
-        Slide::Left => 1.0,
-        Slide::Right => -1.0,
-    };
+    let side = t.slide.sign();
     // Turn to the pushing angle (on a blade: back off ; rotate ; approach, section 7).
     if !turn_to_push(r, t).await? {
         return Ok(not_found);
