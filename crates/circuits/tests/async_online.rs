@@ -8,7 +8,25 @@
 //! and two diameters from each other), facing the face within ±5°. Every robot runs the same
 //! `async_online` program with default parameters and its own seed; nothing else.
 //!
-//! Measured (2026-12-12, seeds 0-19, deterministic; floor friction with the exact stick; about
+//! Measured with the defaults, which track the face during the push (`retrack` 20°, see the
+//! protocol's docs; 2026-12-12, the file in 150 s of wall time on two cores):
+//!
+//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, mean 340 s (3.18°/s);
+//!   the largest turn back in any run 28°;
+//! - rate against the robot count (seeds 0-9, 300 s): 1 robot 2.86°/s (per seed 2.69-2.99),
+//!   2 robots 3.19 (2.58-3.87), 3 robots 2.27 (1.46-2.56, −29 % of two), 4 robots 2.06 (−35 %).
+//!   Two robots beat one; three and four do not beat two. Robot time pushing the goal's way:
+//!   89 % alone, 46 %, 26 %, 18 % among 2, 3, 4; touching another robot 0 %, 0 %, 23 %, 20 %;
+//!   failed aligns 0 %, 2 %, 29 %, 21 % of program time. While two push the goal's way at once
+//!   the couch turns at 6.9°/s, while one does 3.1-3.5°/s: pushes add up, duty does not;
+//! - workspace: the couch centre at most 2.85 m from its start with one robot, 2.75, 2.92,
+//!   3.04 m with 2, 3, 4 (a lone robot tugs the couch round a circle instead of walking round it:
+//!   a large workspace, as section 7 says, but more robots take no less);
+//! - one of two robots halted at 60 s: in 19/20 runs the other turned the couch on by 90° or
+//!   more in the next 300 s (mean 447°; seed 10 only 31°).
+//!
+//! Measured with the report's held heading (`ASYNC_RETRACK=0`, the default before tracking; all the
+//! diagnosis below is of it; seeds 0-19, deterministic; floor friction with the exact stick; about
 //! 3 minutes of wall time for the file on a quiet two-core machine, 166 s at 9dd79ef; 15 with
 //! `--test-threads 1` on two cores shared with four other builds):
 //!
@@ -119,12 +137,12 @@
 //! - robots not pushing give way: the translation's force limit 60 for every motion but the
 //!   push, and so while the robot turns (`ASYNC_GIVE_WAY=60`): 0.76, 1.11, 1.03 (4 not run); a
 //!   lone robot spent 27% of its time in sonar searches;
-//! - tracking the face inside push-track: when the bumpers read the heading 20° or more further
-//!   off the face normal than the push angle (the couch has turned under the held heading),
-//!   pause, turn back to 35° in place and push on (`ASYNC_RETRACK=20`): **2.86, 3.19**, 2.27,
+//! - tracking the face inside push-track (now the default, `retrack`): when the bumpers read the
+//!   heading 20° or more further off the face normal than the push angle (the couch has turned
+//!   under the held heading), pause, turn back to 35° in place and push on: **2.86, 3.19**, 2.27,
 //!   2.06. Every count nearly doubles and two robots beat one, but 3 and 4 stay below 2
 //!   (touching robots 23% and 20% of robot time, failed aligns 29% and 21% of program time),
-//!   and it is no longer the report's loop: a lone robot never reaches the end of its face
+//!   and it changes how a lone robot works: it rarely reaches the end of its face
 //!   (0-1 contact breaks in 300 s against 7-9), it tugs the couch round a circle (its centre
 //!   2.5-3.1 m from the start, its box about 9 m²: section 7's "large workspace"). At 10° it fires
 //!   on the 45° switch alone, so it re-aims without end (one robot 0.25); at 30° only a corner's
@@ -140,6 +158,15 @@
 //!   0.1-0.5°/s, so a mean of ten seeds has a standard error of 0.03-0.17°/s (0.07 and 0.08 for
 //!   2 and 3 robots unchanged): 80 mm/s's three-beat-two (1.66 ± 0.16 against 1.56 ± 0.09) is
 //!   within it, and at no speed are both 3 and 4 robots faster than 2.
+//!
+//! Tried on top of tracking the face (2026-12-12, seeds 0-9, 300 s, against 2.86, 3.19, 2.27,
+//! 2.06; not kept):
+//!
+//! - a contact break only after 50 ticks with every switch open instead of 5 (the robot drives
+//!   on 60 mm after a face that ran away, catching it if another robot's push moved it): 2.86,
+//!   2.99, 2.17, 2.23;
+//! - after a failed align, back off 150 mm and search by sonar (which passes over robots
+//!   standing at the couch) instead of spinning: 2.86, 3.16, 2.23, 1.84.
 //!
 //! Nor is it the start: over 1200 s instead of 300 (seeds 0-7, unchanged protocol, `ASYNC_SEEDS=0..8
 //! ASYNC_LIMIT=1200 cargo test ... traffic -- --nocapture`, about 5 min) the rates are 1.57, 1.69,
@@ -421,12 +448,17 @@ fn scene(seed: u64, robots: usize) -> (Runner, BodyId, Vec<RobotId>, f64) {
     (run, couch, ids, mass)
 }
 
-/// Every robot's program parameters: the defaults, with the robot's own seed.
+/// Every robot's program parameters: the defaults, with the robot's own seed (by hand,
+/// `ASYNC_RETRACK=0` gives the report's push-track, its heading held for the whole push).
 fn params(seed: u64, robot: usize) -> AsyncOnlineParams {
-    AsyncOnlineParams {
+    let mut p = AsyncOnlineParams {
         seed: seed.wrapping_mul(31).wrapping_add(robot as u64),
         ..AsyncOnlineParams::default()
+    };
+    if let Ok(v) = std::env::var("ASYNC_RETRACK") {
+        p.retrack = v.parse().unwrap();
     }
+    p
 }
 
 /// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until the goal, if
@@ -764,8 +796,9 @@ const SAME_WAY_DEG: f64 = 90.0;
 /// 90 % of runs. Printed with their spread over the seeds, against the robot count: the rate,
 /// the [`Traffic`] that explains it, and the workspace (the couch centre's largest distance from
 /// its start, the area of the box it swept, and that distance per revolution turned). Neither
-/// is better with more robots here (see the module docs): more robots turn it no faster and
-/// move it *further* (1.42, 1.85, 2.46, 2.20 m with 1-4 robots), so neither is asserted.
+/// is better with more robots than with two here (see the module docs): 3 and 4 robots turn it
+/// slower than 2 (2.86, 3.19, 2.27, 2.06°/s with 1-4 robots) and move it no less far (2.85,
+/// 2.75, 2.92, 3.04 m), so neither is asserted.
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
@@ -872,7 +905,8 @@ const CARRIES_ON_DEG: f64 = 90.0;
 /// in at least 95% of the runs the couch turns on clockwise by `CARRIES_ON_DEG` or more between
 /// `AFTER` and `HALT_LIMIT`. The halted robot is often near the couch when the other loses it,
 /// so this leans on the sonar search passing over a robot standing still (tests/seek.rs);
-/// measured 20/20 (at least 111°, mean 324°).
+/// measured 19/20 (mean 447°; seed 10 turned 31°: at the bound, so a change that loses one more
+/// run fails here), 20/20 with the held heading (at least 111°, mean 324°).
 #[test]
 fn when_one_robot_stops_the_other_carries_on_turning() {
     let runs = over_seeds(0..20, |seed| {

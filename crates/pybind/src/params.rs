@@ -356,7 +356,8 @@ fn async_online(f: &mut Fields<'_>, p: &mut AsyncOnlineParams) -> PyResult<()> {
     f.num("seek_beam", &mut p.seek_beam)?;
     f.num("seek_extent", &mut p.seek_extent)?;
     f.num("seek_join", &mut p.seek_join)?;
-    f.num("seek_bump", &mut p.seek_bump)
+    f.num("seek_bump", &mut p.seek_bump)?;
+    f.num("retrack", &mut p.retrack)
 }
 
 fn pusher(f: &mut Fields<'_>, p: &mut PusherParams) -> PyResult<()> {

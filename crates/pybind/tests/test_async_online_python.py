@@ -15,7 +15,8 @@ def turned_in(seconds: float, seed: int) -> float:
 
 
 def test_the_python_protocol_turns_the_couch_clockwise() -> None:
-    # Two seeds, 120 simulated s each (the Rust protocol turns it 1.6-2 degrees a second).
+    # Two seeds, 120 simulated s each (the Rust protocol with the heading held, as this port
+    # does, turns it 1.6-2 degrees a second).
     turns = [turned_in(120.0, seed) for seed in (0, 1)]
     print(f"ASYNC-ONLINE in Python, 120 s: couch turned {turns} degrees")
     assert all(t < -60.0 for t in turns), turns

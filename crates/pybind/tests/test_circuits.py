@@ -100,6 +100,9 @@ def test_protocol_settings_are_checked_when_the_program_is_made() -> None:
     with pytest.raises(ValueError, match="seek_scans.*at most 4"):
         mobot.protocols.async_online_with(seek_scans=5)
     mobot.protocols.async_online_with(seek_scans=2, seek_extent=500, seek_bump=100)
+    with pytest.raises(ValueError, match="retrack"):
+        mobot.protocols.async_online_with(retrack=float("nan"))
+    mobot.protocols.async_online_with(retrack=0)
     with pytest.raises(TypeError, match=r"track\.bogus"):
         mobot.protocols.async_online_with(track={"bogus": 1})
     with pytest.raises(TypeError, match="bogus"):

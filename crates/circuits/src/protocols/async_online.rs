@@ -37,20 +37,35 @@
 //! grazes on, as after an impediment, toward the middle of the face and past it. A spin lands
 //! where the next slide imparts the same sign, or the sensor moves the robot on until it does.
 //!
+//! # Tracking the face
+//!
+//! The report's push-track holds the heading that align set for the whole push. The object
+//! turns under it (that is the point), so the push drifts off the pushing angle toward the
+//! tangent: by the end of a face 60-80° off the normal, where it mostly drags the face along.
+//! Section 5.2 says "the robots try to maintain the push-tracking state", and so this
+//! push-track does: when the bumpers read the heading [`retrack`](AsyncOnlineParams::retrack)
+//! (20°) further off the normal than the pushing angle, the push pauses, the robot turns back
+//! to the pushing angle in place, and pushes on (the same push: it still ends only on a contact
+//! break, an impediment or the cone sensor). That nearly doubles the rate at every robot count
+//! and makes two robots faster than one (figures below); `retrack = 0` is the report's held
+//! heading. At 10° it fires on the 45° switch alone and re-aims without end; at 30° only a
+//! corner's 75° reading fires it.
+//!
 //! # Where a spin lands
 //!
-//! By the time a robot slides off the end of a face, the object has usually turned clockwise
-//! under its held heading, so the heading is more than the push-track angle off the face normal
-//! (60-80° is common). [`spin`] clears the corner along the heading and turns a fixed angle; from
-//! such a heading it would clear sideways and come back to the corner. So the protocol measures
-//! the angle from the last bumper reading on the face ([`Pushed::off_normal`]), turns back to
-//! at most [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a
-//! turn of a right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then
-//! 120-280 mm along the next face, not on its corner). A spin that finds no face (the object
-//! moved while the robot went round) is followed by a sonar search ([`seek`](crate::seek::seek)):
-//! scan the ring, turn to the nearest extended surface (not another robot standing still) and
-//! approach it; a robot without sonar (CAMEL) searches by touch toward where it last pushed
-//! ([`seek_toward`], [`touch_search`](crate::touch_search)).
+//! By the time a robot slides off the end of a face, the object has usually turned clockwise under
+//! its heading since the last re-aim, so the heading is more than the push-track angle off the face
+//! normal (about 55° at most with tracking, 60-80° with the held heading). [`spin`] clears the
+//! corner along the heading and turns a fixed angle; from such a heading it would clear sideways
+//! and come back to the corner. So the protocol measures the angle from the last bumper reading on
+//! the face ([`Pushed::off_normal`]), turns back to at most
+//! [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a turn of a
+//! right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then 120-280 mm
+//! along the next face, not on its corner). A spin that finds no face (the object moved while the
+//! robot went round) is followed by a sonar search ([`seek`](crate::seek::seek)): scan the ring,
+//! turn to the nearest extended surface (not another robot standing still) and approach it; a robot
+//! without sonar (CAMEL) searches by touch toward where it last pushed ([`seek_toward`],
+//! [`touch_search`](crate::touch_search)).
 //!
 //! # When the object comes back
 //!
@@ -76,29 +91,23 @@
 //!
 //! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
 //! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
-//! clockwise in 20/20 runs (mean 643 s, at most 885 s; the largest turn back in any run 39°;
-//! with the servo's anti-windup and the extended-surface [`seek`](mod@crate::seek)); without the
-//! repeated graze 17/20 (before those two; seeds 0 and 4 spent 1200 s in the alternation above,
-//! with 182 and 167 impediments); with one of the two halted at 60 s the other turns it on in
-//! 20/20 (by 111-487°, mean 324° in 300 s; with the first, nearest-echo search 16/20).
-//! Three and four robots turn it the same way but **not faster** (seeds 0-9, 300 s): 1 robot
-//! 1.64°/s, 2 robots 1.61 (1.34-1.88 by seed), 3 robots 1.39 (1.03-1.72), 4 robots 1.08
-//! (0.50-1.64); section 7's "perhaps at a faster rate" is not reproduced. Nor is its workspace
-//! claim ("one robot alone [...] may require a large workspace area"): in the same runs the
-//! couch's centre goes at most 1.42 m from its start with one robot, 1.85, 2.46 and 2.20 m
-//! with 2, 3 and 4 (per revolution turned 1.06, 1.39, 2.17, 2.69 m). Not because one robot
-//! already pushes the couch at full speed (two pushing at once turn it ~45% faster than one),
-//! but because the time with at least one robot pushing stays at 43-47% with 2-4 robots (39%
-//! alone). The largest loss that grows with the count is robots meeting robots: a spin or a
-//! sonar search that lands on another robot, whose round rim align cannot square up to
-//! ([`AsyncStep::Unaligned`]: 0.3, 1.9, 7.5, 13.4 failed aligns per run with 1-4 robots, three
-//! quarters of them with 3-4 robots ending touching another robot, 18-22% of program time with
-//! 3-4). Failing those aligns sooner, backing away and trying again instead of spinning,
-//! standing off behind a robot met on the face, quicker spins and grazes, telling a rim from a
-//! face inside align, giving way outside the push, a lower force limit or another speed for
-//! the push, or tracking the face during the push (which nearly doubles every count's rate but
-//! leaves 3 and 4 robots slower than 2) did not make more robots faster (the figures in
-//! tests/async_online.rs), so none of them is here.
+//! clockwise in 20/20 runs (mean 340 s; with the report's held heading, `retrack = 0`, also
+//! 20/20 but mean 643 s, at most 885 s); with one of the two halted at 60 s the other turns it
+//! on by 90° or more in 19/20 (mean 447° in 300 s; held heading 20/20, mean 324°). Rate against
+//! the robot count (seeds 0-9, 300 s): 1 robot 2.86°/s, 2 robots 3.19, 3 robots 2.27, 4 robots
+//! 2.06 (held heading: 1.63, 1.61, 1.39, 1.08). So two robots beat one, as section 7 has it
+//! ("perhaps at a faster rate"), but **three and four are slower than two**. Not because one
+//! robot already pushes the couch at full speed (while two push the goal's way at once it turns
+//! at 6.9°/s, against 3.5 while one does), but because the others keep each robot from pushing:
+//! alone a robot pushes 89 % of the time, among 2, 3, 4 robots 46 %, 26 %, 18 %. With 3 and 4
+//! the loss that grows is robots meeting robots: a spin or a sonar search that lands on another
+//! robot, whose round rim align cannot square up to ([`AsyncStep::Unaligned`]: 29 % and 21 % of
+//! program time), and robots touching robots 23 % and 20 % of the time. Twenty other changes
+//! against that were measured (eighteen with the held heading, two on top of tracking the face)
+//! and none made 3 or 4 robots faster than 2 (the figures in tests/async_online.rs), so none of
+//! them is here. Nor is section 7's workspace claim
+//! reproduced: the couch's centre goes at most 2.85 m from its start with one robot, 2.75, 2.92
+//! and 3.04 m with 2, 3, 4 (means).
 //!
 //! # Stopping
 //!
@@ -107,6 +116,7 @@
 //! ([`race`](mobot_core::tasks::race)): the dropped motion stops its axes. The robots do not
 //! depend on each other, so the others carry on.
 
+use core::cell::Cell;
 use core::convert::Infallible;
 
 use mobot_core::bus::Bus;
@@ -172,6 +182,12 @@ pub struct AsyncOnlineParams {
     /// How much nearer than the sonar surface either side of it something narrow must echo to
     /// be taken for a robot standing in front of it, mm; see [`SeekParams::bump`].
     pub seek_bump: f32,
+    /// Track the face: when the bumpers read the heading this many degrees further off the face
+    /// normal than the push-track angle (the object has turned under the held heading), the
+    /// push pauses, the robot turns back to the push-track angle in place, and pushes on
+    /// (section 5.2: "the robots try to maintain the push-tracking state"). `0` holds the
+    /// heading for the whole push (the report's push-track).
+    pub retrack: f32,
     /// Seed of the robot's own random choices (align's reacquire); give each robot its own.
     pub seed: u64,
 }
@@ -250,6 +266,7 @@ impl Default for AsyncOnlineParams {
             seek_extent: 400.0,
             seek_join: 500.0,
             seek_bump: 150.0,
+            retrack: 20.0,
             seed: 0,
         }
     }
@@ -407,6 +424,17 @@ async fn spin_round<B: Bus>(
     Ok(())
 }
 
+/// Why the sensing push's predicate stopped it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Ended {
+    /// Every switch open for `break_ticks`.
+    Break,
+    /// The contact's bearing inside the friction-cone sensor's angle.
+    InsideCone,
+    /// The heading `retrack` further off the face normal than the pushing angle.
+    Turned,
+}
+
 /// How a sensing push-track ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pushed {
@@ -446,41 +474,65 @@ pub async fn push_track_sensing<B: Bus>(
         return Ok(not_found);
     }
     // (prim-push), heading held, until contact break (every switch open for `break_ticks`) or
-    // the push has come inside the cone. The face lies on the side away from the slide: its
-    // normal's bearing is −side·off_normal. Bearings beyond 80° are the contact rolling round
-    // the corner at the end, not the face.
+    // the push has come inside the cone; when the object has turned `retrack` under the held
+    // heading, turn back to the pushing angle and push on. The face lies on the side away from
+    // the slide: its normal's bearing is −side·off_normal. Bearings beyond 80° are the contact
+    // rolling round the corner at the end, not the face.
     let layout = BumperLayout::of_robot(r);
     let angle = pushing_angle(&layout, t);
     let (mut open_for, mut inside_for) = (0, 0);
-    let mut off_normal = angle;
-    let watch = |s: &MotionStatus| {
+    let (turned_for, off_normal) = (Cell::new(0), Cell::new(angle));
+    let ticks = p.cone_ticks.max(1);
+    let mut watch = |s: &MotionStatus| {
         open_for = if s.bumpers.is_empty() {
             open_for + 1
         } else {
             0
         };
         if open_for >= t.break_ticks {
-            return Some(Tracked::ContactBreak);
+            return Some(Ended::Break);
         }
-        let off = layout.contact_bearing(s.bumpers).map(|b| -side * b.0);
-        if let Some(off) = off.filter(|o| *o < 80.0) {
-            off_normal = off.max(angle);
+        let off = layout
+            .contact_bearing(s.bumpers)
+            .map(|b| -side * b.0)
+            .filter(|o| *o < 80.0);
+        if let Some(off) = off {
+            off_normal.set(off.max(angle));
         }
         inside_for = if off.is_some_and(|o| libm::fabsf(o) < p.cone) {
             inside_for + 1
         } else {
             0
         };
-        (p.cone > 0.0 && inside_for >= p.cone_ticks.max(1)).then_some(Tracked::Impediment)
+        if p.cone > 0.0 && inside_for >= ticks {
+            return Some(Ended::InsideCone);
+        }
+        let turned = p.retrack > 0.0 && off.is_some_and(|o| o >= angle + p.retrack);
+        turned_for.set(if turned { turned_for.get() + 1 } else { 0 });
+        (turned_for.get() >= ticks).then_some(Ended::Turned)
     };
-    let ended = match prim_push(r, &t.push, watch).await? {
-        Outcome::Until(Tracked::ContactBreak) => Some(Tracked::ContactBreak),
-        Outcome::Until(_) => None,
-        _ => Some(Tracked::Impediment),
+    let ended = loop {
+        match prim_push(r, &t.push, &mut watch).await? {
+            Outcome::Until(Ended::Break) => break Some(Tracked::ContactBreak),
+            Outcome::Until(Ended::InsideCone) => break None,
+            Outcome::Until(Ended::Turned) => {
+                // Back to the pushing angle off the face as the bumpers read it.
+                let back = off_normal.get() - angle;
+                r.tolerate_impediments(
+                    r.rotate()
+                        .by(-side * back)
+                        .vel(p.spin.align.rotate_vel * 2.0),
+                )
+                .await?;
+                off_normal.set(angle);
+                turned_for.set(0);
+            }
+            _ => break Some(Tracked::Impediment),
+        }
     };
     Ok(Pushed {
         ended,
-        off_normal,
+        off_normal: off_normal.get(),
         aligned: true,
     })
 }
