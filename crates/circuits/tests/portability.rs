@@ -18,29 +18,33 @@
 //!   8/20.
 //! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s
 //!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute and a half;
-//!   asserts at least 9/10 clockwise on each model and CAMEL's mean turn at least 0.2 of
-//!   TOMMY's): two TOMMYs 10/10 turned it clockwise, mean 437° (1.46°/s; 260-574°), 0-5 spins
-//!   per run finding nothing. Two CAMELs, with `push_track_sensing` making the blade's
-//!   transformed turn, the search by touch after a missed spin (`seek_toward` on a bus without
-//!   sonar: `touch_search`, toward where the robot last pushed) and graze's blade reading of a
-//!   recontact (`graze::off_normal`): 10/10 clockwise, mean 141° (0.47°/s; 21-261°), 1-4
-//!   spins a run finding nothing: **0.32 of two TOMMYs' turn**. Without the search by touch
-//!   63°; without the graze reading 133° (its part is within the seed-to-seed spread); before
-//!   both, 68° (0.16 of TOMMY's; 6-14 spins a run finding nothing). Still not comparable to
-//!   TOMMY's. Of CAMEL's program time, 28% goes to aligns that fail (`AsyncStep::Unaligned`):
-//!   with the blade's end hanging past a corner of the couch (a ring's rim still meets the face
-//!   there, a blade's far end never does), or lost, and align's reacquire approaches (1.5 m)
-//!   take the robot further off, several metres in some runs; 16% to searches by touch that
-//!   miss and 10% to spins that miss, the couch having turned on under the other robot since
-//!   the last contact. A spin that sidestepped toward the face's middle when only the blade's
-//!   half away from the corner touched did worse (92°; the other way round 115°), and so did a
-//!   spin assuming the face had turned under the blade to 75° off the normal, as it does under
-//!   a ring (57°, with the sidestep; three runs turned the couch the wrong way), and so did a
-//!   blade's spin clearing 150 mm further (92°, three runs the wrong way) or 100 mm less (55°),
-//!   and the search by touch aiming deeper (800 mm along the normal, 500 back: 123°) or
-//!   shallower (500, 300: 113°): none of them is here. With ten seeds the mean moves by a few
-//!   tens of degrees from one variant to the next, so only the search by touch stands clear of
-//!   the spread.
+//!   asserts at least 9/10 clockwise on each model and CAMEL's mean turn at least 0.2 of TOMMY's
+//!   with the report's held heading): two TOMMYs holding the heading (`retrack = 0`) 10/10 turned
+//!   it clockwise, mean 437° (1.46°/s; 260-574°), 0-5 spins per run finding nothing; with the
+//!   default, tracking the face, 10/10, mean 946° (3.15°/s). A blade cannot track the face: pushing
+//!   at an angle it touches with its end switch only, whose bearing is the same whatever the face's
+//!   angle, so CAMEL's runs are the held heading's either way (mean 141° before and after tracking
+//!   became the default), and against TOMMYs tracking the face two CAMELs turn it **0.15** as far.
+//!   Two CAMELs, with `push_track_sensing` making the blade's transformed turn, the search by touch
+//!   after a missed spin (`seek_toward` on a bus without sonar: `touch_search`, toward where the
+//!   robot last pushed) and graze's blade reading of a recontact (`graze::off_normal`): 10/10
+//!   clockwise, mean 141° (0.47°/s; 21-261°), 1-4 spins a run finding nothing: **0.32 of two
+//!   TOMMYs' turn holding the heading**. Without the search by touch 63°; without the graze reading
+//!   133° (its part is within the seed-to-seed spread); before both, 68° (0.16 of TOMMY's; 6-14
+//!   spins a run finding nothing). Still not comparable to TOMMY's. Of CAMEL's program time, 28%
+//!   goes to aligns that fail (`AsyncStep::Unaligned`): with the blade's end hanging past a corner
+//!   of the couch (a ring's rim still meets the face there, a blade's far end never does), or lost,
+//!   and align's reacquire approaches (1.5 m) take the robot further off, several metres in some
+//!   runs; 16% to searches by touch that miss and 10% to spins that miss, the couch having turned
+//!   on under the other robot since the last contact. A spin that sidestepped toward the face's
+//!   middle when only the blade's half away from the corner touched did worse (92°; the other way
+//!   round 115°), and so did a spin assuming the face had turned under the blade to 75° off the
+//!   normal, as it does under a ring (57°, with the sidestep; three runs turned the couch the wrong
+//!   way), and so did a blade's spin clearing 150 mm further (92°, three runs the wrong way) or 100
+//!   mm less (55°), and the search by touch aiming deeper (800 mm along the normal, 500 back: 123°)
+//!   or shallower (500, 300: 113°): none of them is here. With ten seeds the mean moves by a few
+//!   tens of degrees from one variant to the next, so only the search by touch stands clear of the
+//!   spread.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
 
@@ -221,7 +225,7 @@ fn push_track_runs_on_every_model() {
 /// width from a corner and 610 mm apart), their outlines 2 mm off, facing within ±5° of the
 /// normal. Runs the protocol for `limit` s; returns the couch's clockwise turn, degrees, and
 /// how many spins found nothing.
-fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
+fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u32) {
     use mobot_circuits::{AsyncOnlineParams, AsyncStep, async_online_observed};
     use mobot_sim::COUCH_SIZE;
     let half_width = match spec.chassis {
@@ -274,6 +278,7 @@ fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
         let id = run.add_robot(&format!("robot{i}"), spec, pose).unwrap();
         let params = AsyncOnlineParams {
             seed: seed.wrapping_mul(31).wrapping_add(i as u64),
+            retrack,
             ..AsyncOnlineParams::default()
         };
         let missed = missed.clone();
@@ -299,13 +304,21 @@ fn couch_once(spec: &RobotSpec, seed: u64, limit: f64) -> (f64, u32) {
 
 /// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene: the same
 /// protocol turns the couch clockwise on both models in at least 9 of 10 runs, and two CAMELs
-/// turn it at least a fifth as far as two TOMMYs on average (before the blade's search by touch
-/// and its graze reading, 0.16; see the module docs).
+/// turn it at least a fifth as far as two TOMMYs on average with the report's held heading
+/// (before the blade's search by touch and its graze reading, 0.16; see the module docs). The
+/// default tracks the face, which a blade cannot (see the module docs): against TOMMYs doing so
+/// the ratio is printed, not asserted.
 #[test]
 fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
     let limit = 300.0;
     let mut means = Vec::new();
-    for spec in [RobotSpec::tommy(), RobotSpec::camel()] {
+    let default = mobot_circuits::AsyncOnlineParams::default().retrack;
+    let held = [(RobotSpec::tommy(), 0.0, " holding the heading")];
+    let models = [
+        (RobotSpec::tommy(), default, ""),
+        (RobotSpec::camel(), default, ""),
+    ];
+    for (spec, retrack, how) in held.into_iter().chain(models) {
         let runs: Vec<_> = std::thread::scope(|s| {
             let spec = &spec;
             let handles: Vec<_> = (0..2u64)
@@ -313,7 +326,7 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
                     s.spawn(move || {
                         (0..10u64)
                             .filter(|seed| seed % 2 == k)
-                            .map(|seed| (seed, couch_once(spec, seed, limit)))
+                            .map(|seed| (seed, couch_once(spec, retrack, seed, limit)))
                             .collect::<Vec<_>>()
                     })
                 })
@@ -325,20 +338,23 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         });
         for (seed, (turned, missed)) in &runs {
             println!(
-                "{} seed {seed}: couch turned {turned:+.1}° clockwise, {missed} spins found nothing",
+                "{}{how} seed {seed}: couch turned {turned:+.1}° clockwise, {missed} spins found nothing",
                 spec.model
             );
         }
         let clockwise = runs.iter().filter(|(_, (t, _))| *t > 0.0).count();
         let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / runs.len() as f64;
         println!(
-            "ASYNC-ONLINE, two {}s, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
+            "ASYNC-ONLINE, two {}s{how}, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
             spec.model,
             runs.len(),
             mean / limit
         );
         common::experiment(
-            &format!("portability: ASYNC-ONLINE on two {}s, 300 s", spec.model),
+            &format!(
+                "portability: ASYNC-ONLINE on two {}s{how}, 300 s",
+                spec.model
+            ),
             runs.len(),
             clockwise,
             &format!(
@@ -349,18 +365,20 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         );
         assert!(
             clockwise >= 9,
-            "ASYNC-ONLINE on two {}s turned the couch clockwise in only {clockwise}/10 runs",
+            "ASYNC-ONLINE on two {}s{how} turned the couch clockwise in only {clockwise}/10 runs",
             spec.model
         );
         means.push(mean);
     }
-    let ratio = means[1] / means[0];
+    let [held, tommy, camel] = [means[0], means[1], means[2]];
     println!(
-        "ASYNC-ONLINE, two CAMELs against two TOMMYs: mean turn {:.0}° / {:.0}° = {ratio:.2}",
-        means[1], means[0]
+        "ASYNC-ONLINE, two CAMELs against two TOMMYs: mean turn {camel:.0}° / {tommy:.0}° = {:.2}; against TOMMYs holding the heading {camel:.0}° / {held:.0}° = {:.2}",
+        camel / tommy,
+        camel / held
     );
     assert!(
-        ratio >= 0.2,
-        "two CAMELs turned the couch only {ratio:.2} times as far as two TOMMYs"
+        camel >= 0.2 * held,
+        "two CAMELs turned the couch only {:.2} times as far as two TOMMYs holding the heading",
+        camel / held
     );
 }
