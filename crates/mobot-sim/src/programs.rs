@@ -141,9 +141,11 @@ pub fn spawn(
             Ok(())
         }
         Program::AsyncOnline => {
+            let d = AsyncOnlineParams::default();
             let ao = AsyncOnlineParams {
+                retrack: p.retrack.map_or(d.retrack, |t| t as f32),
                 seed,
-                ..AsyncOnlineParams::default()
+                ..d
             };
             runner.spawn(id, move |r| async move { async_online(&r, &ao).await })?;
             Ok(())

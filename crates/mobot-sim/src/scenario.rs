@@ -122,6 +122,9 @@ pub struct Params {
     /// 2Mθ's first push read actively (`TwoMThetaParams::fine`: square to the face by the
     /// bracket sensor, a short push, θ read again at rest).
     pub fine: Option<bool>,
+    /// ASYNC-ONLINE's `retrack`: how far the object may turn the heading off the pushing angle
+    /// before the push re-aims, degrees (0: the report's push-track, heading held).
+    pub retrack: Option<f64>,
     /// The role a `pusher-steerer` robot starts in.
     pub role: Option<RoleEntry>,
 }
@@ -165,7 +168,8 @@ impl Program {
             Program::Pusher => &["vel", "accel", "torque"],
             Program::Steerer => &["path"],
             Program::PusherSteerer => &["role", "plan"],
-            Program::AsyncOnline | Program::Idle => &[],
+            Program::AsyncOnline => &["retrack"],
+            Program::Idle => &[],
         }
     }
 }
@@ -517,6 +521,7 @@ mod raw {
         pub step: Option<Spanned<f64>>,
         pub tolerance: Option<Spanned<f64>>,
         pub fine: Option<Spanned<bool>>,
+        pub retrack: Option<Spanned<f64>>,
         pub role: Option<Spanned<RoleEntry>>,
         pub plan: Option<Spanned<Vec<Vec<[f64; 2]>>>>,
     }
@@ -901,6 +906,7 @@ impl Check<'_> {
             step: num("step", &p.step, 1.0, SIZE.1, "millimetres")?,
             tolerance: num("tolerance", &p.tolerance, 0.1, 90.0, "degrees")?,
             fine,
+            retrack: num("retrack", &p.retrack, 0.0, 80.0, "degrees")?,
             role,
         })
     }

@@ -474,3 +474,42 @@ mod loading {
             .expect("touching is not overlapping");
     }
 }
+
+#[test]
+fn retrack_is_a_parameter_of_async_online_only() {
+    let with = |params: &str| {
+        GOOD.replacen(
+            "program = \"async-online\"",
+            &format!("program = \"async-online\"\n[robot.params]\n{params}"),
+            1,
+        )
+    };
+    for (params, retrack) in [
+        ("retrack = 0.0", Some(0.0)),
+        ("retrack = 25", Some(25.0)),
+        ("", None),
+    ] {
+        let s = scenario::parse("good.toml", &with(params)).unwrap();
+        assert_eq!(s.robots[0].program, Program::AsyncOnline);
+        assert_eq!(s.robots[0].params.retrack, retrack, "{params}");
+    }
+    for (text, key_line, says) in [
+        (with("retrack = -5.0"), "retrack = ", "degrees"),
+        (with("retrack = nan"), "retrack = ", "finite"),
+        (with("retrack = \"off\""), "retrack = ", "invalid type"),
+        (
+            GOOD.replacen(
+                "path = [[0, 0], [5000, 0]]",
+                "path = [[0, 0], [5000, 0]]\nretrack = 20.0",
+                1,
+            ),
+            "retrack = 20",
+            "`retrack` is not a parameter of steerer",
+        ),
+    ] {
+        let e = scenario::parse("my-scenario.toml", &text).expect_err(says);
+        assert!(e.key.ends_with("params.retrack"), "{e}");
+        assert!(e.message.contains(says), "{e}");
+        assert_eq!(e.line, line_of(&text, key_line), "{e}");
+    }
+}

@@ -460,3 +460,25 @@ fn fine_in_a_scenario_file_reaches_two_m_theta() {
     assert!(held < 1.0, "held heading turned {held}°");
     assert!(bracketed > 2.5, "bracketing turned only {bracketed}°");
 }
+
+#[test]
+fn retrack_in_a_scenario_file_reaches_async_online() {
+    // The same couch, seed and robots, the push re-aimed (the default) or its heading held
+    // (`retrack = 0`): the key must change what the robots do.
+    let text = mobot_sim::builtin::builtin("couch-reorient").unwrap().toml;
+    let held = text.replace(
+        "program = \"async-online\"",
+        "program = \"async-online\"\n[robot.params]\nretrack = 0.0",
+    );
+    assert_eq!(held.matches("retrack = 0.0").count(), 2);
+    let turned = |text: &str| {
+        let mut s = Session::from_text("couch-reorient.toml", text, None).unwrap();
+        for _ in 0..6000 {
+            s.step().unwrap();
+        }
+        s.summary().objects[0].turned
+    };
+    let (tracked, held) = (turned(text), turned(&held));
+    println!("couch turned in 60 s: tracking the face {tracked:.2}°, heading held {held:.2}°");
+    assert!((tracked - held).abs() > 1.0, "{tracked}° either way");
+}
