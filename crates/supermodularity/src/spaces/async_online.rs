@@ -17,12 +17,13 @@
 //! The object turns the intended way by the intended amount in time: the couch turns at least
 //! 45° clockwise within 120 simulated seconds (world truth; the run stops as soon as it has).
 //! The report's runs turned couches through more than three revolutions, and
-//! mobot-circuits' `tests/async_online.rs` measures that (1080° in 20/20 runs, at 1.74°/s mean):
-//! minutes of simulation per run, too dear for hundreds of samples. An eighth of a turn is where
+//! mobot-circuits' `tests/async_online.rs` measures that (1080° in 20/20 runs, at 3.18°/s mean
+//! since the push tracks the face; 1.68°/s with the report's held heading): minutes of
+//! simulation per run, too dear for hundreds of samples. An eighth of a turn is where
 //! the protocol has already had to go through its hard part: a first push-track from a
 //! random start, usually a spin or a graze, and the friction-cone sensor where a robot starts on
 //! the wrong half of a face; 120 s is about four times the mean time to 45° at the couch test's
-//! rate. It takes 40 samples by default against the single-robot circuits' 100: with every sample
+//! rate with the held heading (eight times with the face tracked, the default). It takes 40 samples by default against the single-robot circuits' 100: with every sample
 //! succeeding that is the interval [0.91, 1], already clear of push-track's (upper bound 0.82 as
 //! measured), and a sample costs two or three robots' simulation.
 //!
@@ -32,7 +33,10 @@
 //! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**, with 45° reached in 10-30 simulated
 //! seconds in the samples printed while developing. Remeasured after the servo's anti-windup
 //! and the extended-surface `seek` (19:28 UTC, the same command): **38/40 = 0.95 [0.83, 0.99]**
-//! (TOMMY 20/20, LILY 18/20), still clear of push-track's 0.74 [0.65, 0.82].
+//! (TOMMY 20/20, LILY 18/20), still clear of push-track's 0.74 [0.65, 0.82]. With the push tracking
+//! the face (now the protocol's default; `tests/figure_10.rs`, the same 40 samples): **38/40 = 0.95
+//! [0.83, 0.99]** again (TOMMY 19/20, LILY 19/20; the two failures three-robot samples that turned
+//! the couch the wrong way, 41° and 9°).
 //!
 //! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60` (16:57 UTC,
 //! with the exact floor stick, the repeated graze and push-track's blade turn), 52/60 = 0.87
