@@ -24,6 +24,10 @@
 //!   a large workspace, as section 7 says, but more robots take no less);
 //! - one of two robots halted at 60 s: in 19/20 runs the other turned the couch on by 90° or
 //!   more in the next 300 s (mean 447°; seed 10 only 31°).
+//! - nor is it the start: over 1200 s (seeds 0-7, `ASYNC_SEEDS=0..8 ASYNC_LIMIT=1200 cargo test
+//!   ... traffic -- --nocapture`, about 8 minutes) 2.93, 3.26, 2.37, 2.14°/s with 1-4 robots;
+//!   failed aligns 0 %, 3 %, 23 %, 25 % of program time; the couch centre at most 2.85, 4.31,
+//!   4.36, 5.65 m from its start (a lone robot tugs it round the same circle for good).
 //!
 //! Measured with the report's held heading (`ASYNC_RETRACK=0`, the default before tracking; all the
 //! diagnosis below is of it; seeds 0-19, deterministic; floor friction with the exact stick; about
@@ -863,7 +867,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             &format!(
                 "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; couch centre at most {drift:.2} m from its start (mean)"
             ),
-            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\", less workspace than one alone (neither here)",
+            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\" (here two robots beat one, three and four do not beat two), less workspace than one alone (not here)",
         );
         println!(
             "ASYNC-ONLINE, {robots} robots: {far}/{} runs turned ≥ {SAME_WAY_DEG}° clockwise",
