@@ -452,7 +452,9 @@ pub struct Pushed {
 /// `(push-track)` (= `(align)` ; `(prim-push)` at an angle to the face, as
 /// [`push_track`](crate::push_track::push_track)) with section 5.2.1's independent sensor: the
 /// push also ends when the contact's bearing comes within
-/// [`cone`](AsyncOnlineParams::cone) of the heading.
+/// [`cone`](AsyncOnlineParams::cone) of the heading; and tracking the face: when the object has
+/// turned the heading [`retrack`](AsyncOnlineParams::retrack) past the pushing angle, the robot
+/// turns back to it in place and the same push goes on.
 pub async fn push_track_sensing<B: Bus>(
     r: &Robot<B>,
     p: &AsyncOnlineParams,
