@@ -313,12 +313,11 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
     let limit = 300.0;
     let mut means = Vec::new();
     let default = mobot_circuits::AsyncOnlineParams::default().retrack;
-    let held = [(RobotSpec::tommy(), 0.0, " holding the heading")];
-    let models = [
+    for (spec, retrack, how) in [
+        (RobotSpec::tommy(), 0.0, " holding the heading"),
         (RobotSpec::tommy(), default, ""),
         (RobotSpec::camel(), default, ""),
-    ];
-    for (spec, retrack, how) in held.into_iter().chain(models) {
+    ] {
         let runs: Vec<_> = std::thread::scope(|s| {
             let spec = &spec;
             let handles: Vec<_> = (0..2u64)
