@@ -344,6 +344,8 @@ fn async_online(f: &mut Fields<'_>, p: &mut AsyncOnlineParams) -> PyResult<()> {
     f.count("cone_ticks", &mut p.cone_ticks)?;
     f.nested("spin", &mut p.spin, spin as Read<'_, _>)?;
     f.nested("graze", &mut p.graze, graze as Read<'_, _>)?;
+    f.num("regraze_along", &mut p.regraze_along)?;
+    f.count("regraze", &mut p.regraze)?;
     f.num("clear_angle", &mut p.clear_angle)?;
     f.count("seek", &mut p.seek)?;
     f.num("seek_wait", &mut p.seek_wait)?;

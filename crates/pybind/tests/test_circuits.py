@@ -103,6 +103,11 @@ def test_protocol_settings_are_checked_when_the_program_is_made() -> None:
     with pytest.raises(ValueError, match="retrack"):
         mobot.protocols.async_online_with(retrack=float("nan"))
     mobot.protocols.async_online_with(retrack=0)
+    with pytest.raises(ValueError, match="regraze"):
+        mobot.protocols.async_online_with(regraze=-1)
+    with pytest.raises(TypeError, match="regraze"):
+        mobot.protocols.async_online_with(regraze=1.5)
+    mobot.protocols.async_online_with(regraze=0, regraze_along=60)
     with pytest.raises(TypeError, match=r"track\.bogus"):
         mobot.protocols.async_online_with(track={"bogus": 1})
     with pytest.raises(TypeError, match="bogus"):

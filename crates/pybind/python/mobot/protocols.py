@@ -60,7 +60,7 @@ def async_online(r: Robot) -> None:
 
 def async_online_with(**params: Any) -> Program:
     """ASYNC-ONLINE with settings ``AsyncOnlineParams`` (track={...}, cone, cone_ticks,
-    spin={...}, graze={...}, clear_angle, seek, seek_wait, seek_reach, seek_spread, seek_scans,
+    spin={...}, graze={...}, regraze_along, regraze, clear_angle, seek, seek_wait, seek_reach, seek_spread, seek_scans,
     seek_beam, seek_extent, seek_join, seek_bump, retrack: 0 holds the heading for the whole push
     as the report's push-track does)."""
     return _with("async-online", params)
