@@ -430,24 +430,15 @@ pub async fn two_m_theta<B: Bus>(
     p: &TwoMThetaParams,
     on_shift: impl FnMut(Shift),
 ) -> Result<Infallible, MotionError<B::Error>> {
-    if p.fine {
-        two_m_theta_fine(r, p, on_shift).await
-    } else {
-        two_m_theta_ring(r, p, on_shift).await
-    }
-}
-
-/// 2Mθ with θ read from the bumper ring as it stands ([`measure_theta`]).
-async fn two_m_theta_ring<B: Bus>(
-    r: &Robot<B>,
-    p: &TwoMThetaParams,
-    on_shift: impl FnMut(Shift),
-) -> Result<Infallible, MotionError<B::Error>> {
     // Figure 12 starts in contact; a robot that is not yet touching presses onto the face first.
     if measure_theta(r)?.is_none() {
         approach(r, &p.approach).await?;
     }
-    ring_loop(r, p, Steps::new(p), on_shift).await
+    if p.fine {
+        two_m_theta_fine(r, p, on_shift).await
+    } else {
+        ring_loop(r, p, Steps::new(p), on_shift).await
+    }
 }
 
 /// θ₀ ← (measure-theta) from the ring, then Figure 12's loop for ever: push until θ(t) is not
@@ -504,9 +495,6 @@ async fn two_m_theta_fine<B: Bus>(
     p: &TwoMThetaParams,
     mut on_shift: impl FnMut(Shift),
 ) -> Result<Infallible, MotionError<B::Error>> {
-    if measure_theta(r)?.is_none() {
-        approach(r, &p.approach).await?;
-    }
     // Square to the face to a fraction of a degree: the line of pushing is then the face
     // normal, and the ring's window (±3°) is centred on it for both robots alike.
     if let Some(window) = bracket_window(r, &p.bracket).await? {
