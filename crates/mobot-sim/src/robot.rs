@@ -11,8 +11,9 @@
 //! - **along the heading**: the translation servo's force (nothing at all when the axis is
 //!   compliant: free rolling, no rolling resistance). Wheel or tread slip along the heading is
 //!   not modelled: the drive force is limited by the motor's torque limit only;
-//! - **sideways**: the wheels resist lateral velocity with an impulse of at most
-//!   `wheel_grip · m · g · dt` per step (no sideways slip below that friction limit);
+//! - **sideways**: the wheels resist lateral velocity and side loads, the contacts' included,
+//!   with an impulse of at most `wheel_grip · m · g · dt` per step (Coulomb: no sideways creep
+//!   below that friction limit, slip above it);
 //! - **turning**: the rotation servo's torque, against the treads' scrub on a skid-steer (a
 //!   Coulomb torque of at most [`RobotSpec::turn_scrub`] opposing the spin; 0 for the
 //!   synchro-drive, whose wheels pivot in place).
@@ -30,10 +31,12 @@
 //! zero (a stop, a drive the other way) while something holds the robot back starts its ramp
 //! from the velocity the robot has: the anti-windup of a rate-limited reference, so a robot
 //! stopped against a wall can back off at once. The servo asks for the generalised force
-//! that would bring the measured velocity to `v_ref` within the step,
-//! `F_req = m (v_ref − v)/dt` (or `I (ω_ref − ω)/dt`), and applies it clamped to the torque
-//! limit. It is therefore a very stiff servo that saturates whenever the axis lags its
-//! reference by more than `F_max·dt/m` (12 mm/s for TOMMY at the default torque).
+//! that would bring the measured velocity to `v_ref` within the step, the contacts' push
+//! included, `F_req = m (v_ref − v − Δv_c)/dt` (or `I (ω_ref − ω − Δω_c)/dt`; `Δv_c` is what
+//! the contacts added in the last step, and they add it again in this step's solve), and
+//! applies it clamped to the torque limit: a load within the limit is held, not crept under.
+//! It is therefore a very stiff servo that saturates whenever the axis lags its reference by
+//! more than `F_max·dt/m` (12 mm/s for TOMMY at the default torque).
 //!
 //! **Stall detector** (footnote 7, the impediment signal): while a `Velocity` or `Distance`
 //! drive runs, if the servo is saturated (`|F_req| > F_max`) for `stall_debounce` seconds without
@@ -701,15 +704,15 @@ impl RobotModule {
     }
 
     /// One physics step of the wheels and servos. `heading` is (cos θ, sin θ); `vel` the body's
-    /// (vx, vy, ω) now; `ext` an external force and torque acting on it; `contact_spin` what
-    /// the contacts added to ω in the last step (they add it again in this step's solve, after
-    /// these impulses). Returns the velocity after the wheels' and motors' impulses.
+    /// (vx, vy, ω) now; `ext` an external force and torque acting on it; `contact` what the
+    /// contacts added to (vx, vy, ω) in the last step (they add it again in this step's solve,
+    /// after these impulses). Returns the velocity after the wheels' and motors' impulses.
     pub(crate) fn actuate(
         &mut self,
         heading: [f64; 2],
         vel: [f64; 3],
         ext: [f64; 3],
-        contact_spin: f64,
+        contact: [f64; 3],
         dt: f64,
         g: f64,
     ) -> [f64; 3] {
@@ -722,9 +725,15 @@ impl RobotModule {
         // Robot frame: along the heading and to its left.
         let v_along = c * vx + s * vy;
         let v_side = -s * vx + c * vy;
-        // Sideways: the wheels hold up to their friction limit.
+        // Sideways: the wheels hold up to their friction limit, against the motion and the
+        // contacts' push together (the contacts add `contact_side` again in this step's solve,
+        // after this impulse), as an object's floor friction is solved: a side load the grip
+        // can hold leaves the robot still. (Against the motion alone, such a load crept the
+        // robot sideways by F·dt/m a step.)
+        let contact_along = c * contact[0] + s * contact[1];
+        let contact_side = -s * contact[0] + c * contact[1];
         let j_max = self.spec.wheel_grip * m * g * dt;
-        let j_side = (-m * v_side).clamp(-j_max, j_max);
+        let j_side = (-m * (v_side + contact_side)).clamp(-j_max, j_max);
         let v_side = v_side + j_side / m;
         let debounce = self.spec.stall_debounce;
         let mut out = [0.0; 2];
@@ -732,9 +741,9 @@ impl RobotModule {
             let speed = self.param_si(axis, ParamKind::Speed);
             let accel = self.param_si(axis, ParamKind::Accel);
             let limit = self.param_si(axis, ParamKind::Torque);
-            let (v, inertia, scale) = match axis {
-                Axis::Translation => (v_along, m, self.scale[0]),
-                Axis::Rotation => (w, inertia, self.scale[1]),
+            let (v, load, inertia, scale) = match axis {
+                Axis::Translation => (v_along, contact_along, m, self.scale[0]),
+                Axis::Rotation => (w, contact[2], inertia, self.scale[1]),
             };
             // The servo regulates what its encoder measures.
             let measured = v * scale;
@@ -744,6 +753,7 @@ impl RobotModule {
                 accel,
                 limit,
                 measured,
+                load * scale,
                 inertia,
                 dt,
                 debounce,
@@ -752,14 +762,14 @@ impl RobotModule {
         }
         let (v_along, mut w) = (out[0], out[1]);
         // Turning: the treads' scrub is Coulomb friction up to `turn_scrub` against the motor's
-        // torque and the contacts' together (the contacts add `contact_spin` again in this
+        // torque and the contacts' together (the contacts add `contact[2]` again in this
         // step's solve, after these impulses), as an object's floor friction is solved: a
         // contact torque the scrub can hold leaves the heading still. (Against the spin before
         // the contacts only, such a torque crept the heading by τ·dt/I a step, unseen by the
         // servo.) A ring robot has no scrub and turns freely.
         let k_max = self.spec.turn_scrub * dt;
         if k_max > 0.0 {
-            w += (-inertia * (w + contact_spin)).clamp(-k_max, k_max) / inertia;
+            w += (-inertia * (w + contact[2])).clamp(-k_max, k_max) / inertia;
         }
         [c * v_along - s * v_side, s * v_along + c * v_side, w]
     }
@@ -909,7 +919,9 @@ impl RobotModule {
 /// Time constant of the servos' integral action, seconds.
 pub const SERVO_INTEGRAL_TIME: f64 = 0.02;
 
-/// One physics step of one axis's servo; returns the force (or torque) applied.
+/// One physics step of one axis's servo; returns the force (or torque) applied. `v` is the
+/// velocity its encoder measures, `load` what the contacts will add to it in this step's solve
+/// (after the servo's impulse; the last step's contact velocity change, in the same units).
 #[allow(clippy::too_many_arguments)] // one servo's inputs, kept as plain numbers
 fn servo(
     a: &mut AxisState,
@@ -917,6 +929,7 @@ fn servo(
     accel: f64,
     limit: f64,
     v: f64,
+    load: f64,
     inertia: f64,
     dt: f64,
     debounce: f64,
@@ -967,9 +980,13 @@ fn servo(
     // against a heavy object asks for only inertia·v/dt, neither moving it nor saturating (so it
     // would never stall either); with it the servo holds its speed under load and a load beyond
     // the limit saturates it.
+    // The contacts' push is solved with the servo's, as the wheels' grip is: the servo asks for
+    // what reaches `v_ref` after the contacts have added `load`, so a load within the limit
+    // is held from the step it arrives instead of creeping the axis by load·dt/m a step until
+    // the integral term has caught up.
     let error = a.v_ref - v;
     a.bias = (a.bias + inertia * error / SERVO_INTEGRAL_TIME).clamp(-limit, limit);
-    let required = inertia * error / dt + a.bias;
+    let required = inertia * (error - load) / dt + a.bias;
     let effort = required.clamp(-limit, limit);
     let saturated = required.abs() > limit;
     let running = matches!(a.mode, Mode::Velocity(_) | Mode::Distance(_));

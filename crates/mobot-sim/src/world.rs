@@ -196,7 +196,7 @@ struct Body {
     outline: Vec<[f64; 2]>,
     /// The twist (world frame: vx, vy, ω) handed to rapier this step, and what rapier's contact
     /// solve added to it: the contact impulse over the mass, which the next step's floor
-    /// friction counts as load (for a robot only ω, which its tread scrub counts as load).
+    /// friction (an object) or wheel grip and tread scrub (a robot) count as load.
     v_before: [f64; 3],
     contact_dv: [f64; 3],
 }
@@ -1232,10 +1232,11 @@ impl World {
             let v = rb.linvel();
             let vel = [v.x as f64, v.y as f64, rb.angvel() as f64];
             let ext = [b.force[0], b.force[1], b.torque];
-            let out = m.actuate(heading, vel, ext, b.contact_dv[2], dt, g);
+            let out = m.actuate(heading, vel, ext, b.contact_dv, dt, g);
             rb.set_linvel(v32([out[0], out[1]]), true);
             rb.set_angvel(out[2] as f32, true);
-            b.v_before = [0.0, 0.0, rb.angvel() as f64];
+            let lv = rb.linvel();
+            b.v_before = [lv.x as f64, lv.y as f64, rb.angvel() as f64];
         }
         self.physics.step();
         self.steps += 1;
@@ -1257,11 +1258,9 @@ impl World {
             return Err(SimError::BlowUp(b));
         }
         for b in self.bodies.iter_mut() {
-            if b.robot.is_some() {
-                // A robot's turn: what the contacts added to its spin, for its tread scrub.
-                let after = self.physics.bodies[b.handle].angvel() as f64;
-                b.contact_dv = [0.0, 0.0, after - b.v_before[2]];
-            } else if b.friction.is_some() {
+            // What the contacts added to the velocity in this step: an object's floor friction
+            // and a robot's wheel grip and tread scrub are solved against it in the next.
+            if b.robot.is_some() || b.friction.is_some() {
                 let rb = &self.physics.bodies[b.handle];
                 let (lv, av) = (rb.linvel(), rb.angvel());
                 let after = [lv.x as f64, lv.y as f64, av as f64];
