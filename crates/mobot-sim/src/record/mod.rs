@@ -17,6 +17,9 @@
 //! | `/robot/NAME/bus` | `mobot.BusStats` | at the scene rate: the write-through cache's counts |
 //! | `/object/NAME/pose` | `mobot.ObjectPose` | at the scene rate: pose, velocity and cumulative rotation (`turned`) |
 //!
+//! Log times never decrease in file order: a message is logged at the time of the tick that
+//! recorded it (an event's `timestamp` keeps the time its robot's core gave it).
+//!
 //! Units are the public ones (mm, degrees, seconds) on mobot's channels and metres/radians on
 //! Foxglove's (its 3D panel's). A metadata record named [`METADATA_NAME`] carries the scenario
 //! file's text, the seed and the mobot version, so a recording can be replayed.
@@ -38,9 +41,12 @@
 //!
 //! # Reading, comparing, drawing
 //!
-//! [`read`] / [`read_bytes`] decode every message (chunk CRCs checked); [`first_divergence`]
-//! names the first message at which two recordings differ (topic, time, field, both values);
-//! [`render`] draws a recording as SVG, or PNG with the crate's `png` feature.
+//! [`MessageStream`] reads a recording one record at a time (memory does not grow with its
+//! length; chunk CRCs checked; a bad opcode, length or chunk size is corruption naming the byte);
+//! [`read`] / [`read_bytes`] collect it; [`compare`] compares two streams one log time at a time,
+//! whatever the order within one, and [`first_divergence`] two recordings in memory, naming the
+//! first message at which they differ (topic, time, field, both values); [`render`] draws a
+//! recording as SVG, or PNG with the crate's `png` feature.
 //!
 //! # Cost
 //!
@@ -52,6 +58,8 @@
 //! the scene rate write their JSON by hand (the very text serde_json writes for them), and the
 //! scene's text is made once: through serde's generic path recording cost six times as much.
 
+mod compare;
+mod frame;
 mod json;
 mod reader;
 mod render;
@@ -61,9 +69,9 @@ mod writer;
 use std::fmt;
 use std::path::Path;
 
-pub use reader::{
-    Divergence, RecordedMessage, Recording, Truncation, first_divergence, read, read_bytes,
-};
+pub use compare::{Compared, Divergence, OutOfOrder, Side, compare, first_divergence};
+pub use frame::MAX_RECORD_BYTES;
+pub use reader::{FORMAT, MessageStream, RecordedMessage, Recording, Truncation, read, read_bytes};
 pub use render::{RenderOptions, render, render_svg, render_with};
 pub use writer::{RecordOptions, RecordStats, Recorder};
 

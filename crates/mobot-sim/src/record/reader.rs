@@ -1,15 +1,26 @@
-//! Reading a recording back: every record framed by hand (so a cut-off file is read up to its
-//! last complete record and says where it stopped), chunks checked against their CRCs, messages
-//! decoded from JSON; and comparing two recordings message by message.
+//! Reading a recording back as a stream: one record in memory at a time ([`frame`] checks the
+//! framing), chunks checked against their CRCs, messages decoded from JSON one by one. A file cut
+//! off is read up to its last whole record and says where it stopped; a damaged one is an error
+//! naming the byte. [`read`] collects a whole recording for code that wants it in memory.
+//!
+//! The metadata is checked when the stream opens: its `format` must be one this reader knows
+//! ([`FORMAT`]), and its `scenario_name` must be the embedded scenario's.
+//!
+//! [`frame`]: super::frame
 
 use std::collections::BTreeMap;
-use std::fmt;
+use std::fs::File;
+use std::io::{BufReader, Read, Seek, SeekFrom};
 use std::path::Path;
 
 use mcap::records::Record;
 use serde_json::Value;
 
+use super::frame::{self, Frames, Next, Raw, op};
 use super::{LIBRARY, METADATA_NAME, RecordError, RecordingMeta, io_error};
+
+/// The recording format this mobot writes and reads (the metadata's `format`).
+pub const FORMAT: &str = "1";
 
 /// One decoded message.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,7 +40,7 @@ pub struct RecordedMessage {
 pub struct Truncation {
     /// Bytes of complete records at the file's start (what was read).
     pub valid_bytes: u64,
-    /// The file's size.
+    /// The file's size (as far as it was read, for a stream of unknown size).
     pub total_bytes: u64,
     /// What was cut.
     pub reason: String,
@@ -71,15 +82,14 @@ impl Recording {
     }
 }
 
-/// Reads the recording at `path`.
+/// Reads the recording at `path` into memory.
 pub fn read(path: &Path) -> Result<Recording, RecordError> {
-    let bytes = std::fs::read(path).map_err(|e| io_error(path, e))?;
-    read_named(&path.display().to_string(), &bytes)
+    MessageStream::open(path)?.collect()
 }
 
 /// Reads a recording held in memory.
 pub fn read_bytes(bytes: &[u8]) -> Result<Recording, RecordError> {
-    read_named("<bytes>", bytes)
+    MessageStream::from_bytes("<bytes>", bytes)?.collect()
 }
 
 struct ChannelInfo {
@@ -88,23 +98,242 @@ struct ChannelInfo {
     encoding: String,
 }
 
-struct Decoder<'f> {
-    file: &'f str,
-    schemas: BTreeMap<u16, String>,
-    channels: BTreeMap<u16, ChannelInfo>,
-    messages: Vec<RecordedMessage>,
+/// The records of the chunk being read.
+struct Chunk {
+    at: u64,
+    body: Vec<u8>,
+    records: std::vec::IntoIter<(u64, u8, std::ops::Range<usize>)>,
 }
 
-impl Decoder<'_> {
-    fn corrupt(&self, reason: String) -> RecordError {
-        RecordError::Corrupt {
-            file: self.file.to_string(),
-            reason,
+/// A recording's messages, one at a time, in file order.
+pub struct MessageStream<'r> {
+    frames: Frames<Box<dyn Read + 'r>>,
+    meta: RecordingMeta,
+    library: String,
+    schemas: BTreeMap<u16, String>,
+    channels: BTreeMap<u16, ChannelInfo>,
+    chunk: Option<Chunk>,
+    /// Records read while opening, before the metadata (schemas, channels, messages).
+    early: std::vec::IntoIter<Raw>,
+    truncated: Option<Truncation>,
+    done: bool,
+    /// The offset of the record (or chunk) that holds the last message given.
+    last_at: u64,
+}
+
+impl MessageStream<'static> {
+    /// Opens the recording at `path` and reads its metadata.
+    pub fn open(path: &Path) -> Result<Self, RecordError> {
+        let mut f = File::open(path).map_err(|e| io_error(path, e))?;
+        let file = path.display().to_string();
+        let footer = finished_file(&mut f).map_err(|e| io_error(path, e))?;
+        let src: Box<dyn Read> = Box::new(BufReader::with_capacity(1 << 16, f));
+        MessageStream::start(src, &file, footer)
+    }
+}
+
+impl<'r> MessageStream<'r> {
+    /// Opens a recording held in memory, named `file` in errors.
+    pub fn from_bytes(file: &str, bytes: &'r [u8]) -> Result<Self, RecordError> {
+        let tail = &bytes[bytes.len().saturating_sub(37)..];
+        let footer = frame::footer_at(bytes.len() as u64, tail);
+        MessageStream::start(Box::new(bytes), file, footer)
+    }
+
+    /// Opens a recording read from `src` (a stream of unknown length: a record cut off at its
+    /// end is a cut), named `file` in errors.
+    pub fn from_reader(file: &str, src: Box<dyn Read + 'r>) -> Result<Self, RecordError> {
+        MessageStream::start(src, file, None)
+    }
+
+    fn start(
+        src: Box<dyn Read + 'r>,
+        file: &str,
+        footer: Option<u64>,
+    ) -> Result<Self, RecordError> {
+        let frames = Frames::start(src, file, footer)?;
+        let mut s = MessageStream {
+            frames,
+            meta: RecordingMeta::default(),
+            library: String::new(),
+            schemas: BTreeMap::new(),
+            channels: BTreeMap::new(),
+            chunk: None,
+            early: Vec::new().into_iter(),
+            truncated: None,
+            done: false,
+            last_at: 0,
+        };
+        // Up to the mobot metadata (mobot writes it right after the header): what comes before
+        // it is kept; a file without it is another tool's, or cut before it.
+        let mut early = Vec::new();
+        let mut dropped = false;
+        let meta = loop {
+            match s.frames.next()? {
+                Next::Record(r) => match r.op {
+                    op::HEADER => {
+                        if let Record::Header(h) = s.parse(&r)? {
+                            s.library = h.library;
+                        }
+                    }
+                    op::FOOTER => early.push(r),
+                    op::METADATA => {
+                        if let Record::Metadata(m) = s.parse(&r)? {
+                            if m.name == METADATA_NAME {
+                                break (r.at, m.metadata);
+                            }
+                        }
+                    }
+                    op::SCHEMA | op::CHANNEL | op::MESSAGE | op::CHUNK => {
+                        if early.len() > 64 {
+                            // Another tool's file (mobot writes its metadata first): skim it
+                            // for the metadata, without holding it.
+                            early.clear();
+                            dropped = true;
+                        }
+                        early.push(r);
+                    }
+                    _ => {}
+                },
+                Next::Cut { at, reason } if s.library_is_ours() || s.library.is_empty() => {
+                    return Err(RecordError::Truncated {
+                        file: file.into(),
+                        valid_bytes: at,
+                        reason,
+                    });
+                }
+                Next::End | Next::Cut { .. } => {
+                    return Err(RecordError::ForeignMcap {
+                        file: file.into(),
+                        library: s.library.clone(),
+                    });
+                }
+            }
+        };
+        if dropped {
+            return Err(s.frames.corrupt(format!(
+                "the mobot metadata at byte {} comes after the messages (mobot writes it first)",
+                meta.0
+            )));
+        }
+        s.meta = check_meta(file, meta.0, &meta.1)?;
+        s.early = early.into_iter();
+        Ok(s)
+    }
+
+    fn library_is_ours(&self) -> bool {
+        self.library == LIBRARY || self.library.starts_with("mobot-sim/")
+    }
+
+    fn parse<'a>(&self, r: &'a Raw) -> Result<Record<'a>, RecordError> {
+        mcap::parse_record(r.op, &r.body).map_err(|e| {
+            self.frames.corrupt(format!(
+                "record (opcode {:#04x}) at byte {}: {e}",
+                r.op, r.at
+            ))
+        })
+    }
+
+    /// What was run.
+    pub fn meta(&self) -> &RecordingMeta {
+        &self.meta
+    }
+
+    /// The MCAP header's library string.
+    pub fn library(&self) -> &str {
+        &self.library
+    }
+
+    /// `Some` once the stream has ended at a cut.
+    pub fn truncated(&self) -> Option<&Truncation> {
+        self.truncated.as_ref()
+    }
+
+    /// The byte offset of the record, or the chunk, that held the last message given.
+    pub fn last_offset(&self) -> u64 {
+        self.last_at
+    }
+
+    /// The next message, or `None` at the end of the file (or at a cut: see
+    /// [`truncated`](Self::truncated)).
+    pub fn next_message(&mut self) -> Result<Option<RecordedMessage>, RecordError> {
+        loop {
+            if let Some(c) = &mut self.chunk {
+                match c.records.next() {
+                    Some((at, opcode, range)) => {
+                        let chunk_at = c.at;
+                        let body = std::mem::take(&mut c.body);
+                        let result = mcap::parse_record(opcode, &body[range])
+                            .map_err(|e| {
+                                self.frames.corrupt(format!(
+                                    "record (opcode {opcode:#04x}) at byte {at}: {e}"
+                                ))
+                            })
+                            .and_then(|rec| self.take(rec, at));
+                        if let Some(c) = &mut self.chunk {
+                            c.body = body;
+                        }
+                        if let Some(m) = result? {
+                            self.last_at = chunk_at;
+                            return Ok(Some(m));
+                        }
+                        continue;
+                    }
+                    None => self.chunk = None,
+                }
+            }
+            if self.done {
+                return Ok(None);
+            }
+            let raw = match self.early.next() {
+                Some(r) => r,
+                None => match self.frames.next()? {
+                    Next::Record(r) => r,
+                    Next::End => {
+                        self.done = true;
+                        continue;
+                    }
+                    Next::Cut { at, reason } => {
+                        self.done = true;
+                        self.truncated = Some(Truncation {
+                            valid_bytes: at,
+                            total_bytes: self.frames.bytes_read(),
+                            reason,
+                        });
+                        continue;
+                    }
+                },
+            };
+            match raw.op {
+                op::CHUNK => {
+                    let records = frame::chunk_records(raw.at, &raw.body).map_err(|reason| {
+                        self.frames
+                            .corrupt(format!("chunk at byte {}: {reason}", raw.at))
+                    })?;
+                    self.chunk = Some(Chunk {
+                        at: raw.at,
+                        body: raw.body,
+                        records: records.into_iter(),
+                    });
+                }
+                op::SCHEMA | op::CHANNEL | op::MESSAGE => {
+                    let rec = self.parse(&raw)?;
+                    if let Some(m) = self.take(rec, raw.at)? {
+                        self.last_at = raw.at;
+                        return Ok(Some(m));
+                    }
+                }
+                _ => {}
+            }
         }
     }
 
-    /// Takes in a schema, channel or message record (others are ignored).
-    fn take(&mut self, record: Record<'_>) -> Result<(), RecordError> {
+    /// Takes in a schema, channel or message record at byte `at`.
+    fn take(
+        &mut self,
+        record: Record<'_>,
+        at: u64,
+    ) -> Result<Option<RecordedMessage>, RecordError> {
         match record {
             Record::Schema { header, .. } => {
                 self.schemas.insert(header.id, header.name);
@@ -121,327 +350,115 @@ impl Decoder<'_> {
             }
             Record::Message { header, data } => {
                 let Some(ch) = self.channels.get(&header.channel_id) else {
-                    return Err(self.corrupt(format!(
-                        "a message at {} ns on unknown channel {}",
-                        header.log_time, header.channel_id
+                    return Err(self.frames.corrupt(format!(
+                        "the message at byte {at} is on unknown channel {}",
+                        header.channel_id
                     )));
                 };
                 if ch.encoding != "json" {
-                    return Err(self.corrupt(format!(
+                    return Err(self.frames.corrupt(format!(
                         "channel {} is `{}`-encoded, not json",
                         ch.topic, ch.encoding
                     )));
                 }
                 let value: Value = serde_json::from_slice(&data).map_err(|e| {
-                    self.corrupt(format!(
-                        "message on {} at {} ns is not JSON: {e}",
-                        ch.topic, header.log_time
+                    self.frames.corrupt(format!(
+                        "the message on {} at byte {at} is not JSON: {e}",
+                        ch.topic
                     ))
                 })?;
                 let schema = self.schemas.get(&ch.schema_id).cloned().unwrap_or_default();
-                self.messages.push(RecordedMessage {
+                return Ok(Some(RecordedMessage {
                     topic: ch.topic.clone(),
                     schema,
                     log_time: header.log_time,
                     data: value,
-                });
+                }));
             }
             _ => {}
         }
-        Ok(())
+        Ok(None)
+    }
+
+    /// Reads every message into memory.
+    pub fn collect(mut self) -> Result<Recording, RecordError> {
+        let mut messages = Vec::new();
+        while let Some(m) = self.next_message()? {
+            messages.push(m);
+        }
+        Ok(Recording {
+            meta: self.meta,
+            library: self.library,
+            messages,
+            truncated: self.truncated,
+        })
     }
 }
 
-fn read_named(file: &str, bytes: &[u8]) -> Result<Recording, RecordError> {
-    let total = bytes.len() as u64;
-    let magic = mcap::MAGIC;
-    if bytes.len() < magic.len() {
-        return Err(if bytes.is_empty() {
-            RecordError::NotMcap {
-                file: file.into(),
-                reason: "the file is empty".into(),
-            }
-        } else if magic.starts_with(bytes) {
-            RecordError::Truncated {
-                file: file.into(),
-                valid_bytes: 0,
-                reason: "cut inside the MCAP magic".into(),
-            }
-        } else {
-            RecordError::NotMcap {
-                file: file.into(),
-                reason: "it does not start with the MCAP magic".into(),
-            }
-        });
+/// Where the footer of the finished file `f` starts (`None`: not a regular file, or not
+/// finished); leaves `f` at its start.
+fn finished_file(f: &mut File) -> std::io::Result<Option<u64>> {
+    let m = f.metadata()?;
+    if !m.is_file() || m.len() < 45 {
+        return Ok(None);
     }
-    if &bytes[..magic.len()] != magic {
-        return Err(RecordError::NotMcap {
-            file: file.into(),
-            reason: "it does not start with the MCAP magic".into(),
-        });
-    }
-    let mut d = Decoder {
-        file,
-        schemas: BTreeMap::new(),
-        channels: BTreeMap::new(),
-        messages: Vec::new(),
-    };
-    let mut library: Option<String> = None;
-    let mut meta: Option<BTreeMap<String, String>> = None;
-    let mut truncated = None;
-    let mut at = magic.len();
-    let mut footer = false;
-    // Records: opcode (1 byte), length (u64 LE), body; after the footer, the magic again.
-    while at < bytes.len() {
-        let rest = &bytes[at..];
-        if footer {
-            if rest != magic {
-                let reason = if magic.starts_with(rest) {
-                    "cut inside the closing magic"
-                } else {
-                    "bytes after the footer are not the closing magic"
-                };
-                truncated = Some(reason.to_string());
-            }
-            at = bytes.len();
-            break;
-        }
-        if rest.len() < 9 {
-            truncated = Some(format!("cut inside a record header at byte {at}"));
-            break;
-        }
-        let op = rest[0];
-        let len = u64::from_le_bytes(rest[1..9].try_into().unwrap_or([0; 8]));
-        if len > (rest.len() - 9) as u64 {
-            truncated = Some(format!(
-                "a record (opcode {op:#04x}) at byte {at} needs {len} bytes, {} remain",
-                rest.len() - 9
-            ));
-            break;
-        }
-        let body = &rest[9..9 + len as usize];
-        let record = mcap::parse_record(op, body).map_err(|e| RecordError::Corrupt {
-            file: file.into(),
-            reason: format!("record (opcode {op:#04x}) at byte {at}: {e}"),
-        })?;
-        match record {
-            Record::Header(h) => library = Some(h.library),
-            Record::Metadata(m) if m.name == METADATA_NAME => meta = Some(m.metadata),
-            Record::Chunk { header, data } => {
-                // Schema, channel and message records inside; the reader checks the CRC.
-                let reader = mcap::read::ChunkReader::new(header, &data).map_err(|e| {
-                    RecordError::Corrupt {
-                        file: file.into(),
-                        reason: format!("chunk at byte {at}: {e}"),
-                    }
-                })?;
-                for r in reader {
-                    let r = r.map_err(|e| RecordError::Corrupt {
-                        file: file.into(),
-                        reason: format!("chunk at byte {at}: {e}"),
-                    })?;
-                    d.take(r)?;
-                }
-            }
-            Record::Footer(_) => footer = true,
-            r @ (Record::Schema { .. } | Record::Channel(_) | Record::Message { .. }) => {
-                d.take(r)?
-            }
-            _ => {}
-        }
-        at += 9 + len as usize;
-    }
-    if truncated.is_none() && !footer {
-        truncated = Some("no footer: the file ends after a complete record".into());
-    }
-    let library = library.unwrap_or_default();
-    let Some(meta) = meta else {
-        let ours = library == LIBRARY || library.starts_with("mobot-sim/");
-        return Err(match &truncated {
-            Some(reason) if ours || library.is_empty() => RecordError::Truncated {
-                file: file.into(),
-                valid_bytes: at as u64,
-                reason: reason.clone(),
-            },
-            _ => RecordError::ForeignMcap {
-                file: file.into(),
-                library,
-            },
-        });
+    let mut tail = [0u8; 37];
+    f.seek(SeekFrom::End(-37))?;
+    f.read_exact(&mut tail)?;
+    f.seek(SeekFrom::Start(0))?;
+    Ok(frame::footer_at(m.len(), &tail))
+}
+
+/// The mobot metadata (the record at byte `at`), checked: every key there, a format this reader
+/// knows, a seed, and the scenario name the embedded scenario has.
+fn check_meta(
+    file: &str,
+    at: u64,
+    meta: &BTreeMap<String, String>,
+) -> Result<RecordingMeta, RecordError> {
+    let corrupt = |reason: String| RecordError::Corrupt {
+        file: file.into(),
+        reason: format!("the mobot metadata at byte {at}: {reason}"),
     };
     let get = |key: &str| {
-        meta.get(key).cloned().ok_or_else(|| RecordError::Corrupt {
-            file: file.into(),
-            reason: format!("the mobot metadata has no `{key}`"),
-        })
+        meta.get(key)
+            .cloned()
+            .ok_or_else(|| corrupt(format!("it has no `{key}`")))
     };
+    let format = get("format")?;
+    if format != FORMAT {
+        return Err(RecordError::UnsupportedFormat {
+            file: file.into(),
+            reason: format!(
+                "the recording's format is `{}`, and this mobot reads format {FORMAT}",
+                format.escape_debug()
+            ),
+        });
+    }
     let seed_text = get("seed")?;
-    let seed = seed_text.parse().map_err(|_| RecordError::Corrupt {
-        file: file.into(),
-        reason: format!("the mobot metadata's seed `{seed_text}` is not a number"),
+    let seed = seed_text.parse().map_err(|_| {
+        corrupt(format!(
+            "its seed `{}` is not a number",
+            seed_text.escape_debug()
+        ))
     })?;
-    Ok(Recording {
-        meta: RecordingMeta {
-            scenario_name: get("scenario_name")?,
-            scenario_toml: get("scenario_toml")?,
-            seed,
-            mobot_version: get("mobot_version")?,
-        },
-        library,
-        messages: d.messages,
-        truncated: truncated.map(|reason| Truncation {
-            valid_bytes: at as u64,
-            total_bytes: total,
-            reason,
-        }),
-    })
-}
-
-/// Where two recordings first differ.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Divergence {
-    /// Index of the first differing message.
-    pub index: usize,
-    /// Its topic (the first recording's, or the second's if the first has ended).
-    pub topic: String,
-    /// Its log time, simulated nanoseconds.
-    pub log_time: u64,
-    /// The first differing field inside the message (`transforms[1].translation.x`), empty when
-    /// the topics, times or counts differ.
-    pub field: String,
-    /// The first recording's value there (`<none>` past its end).
-    pub a: String,
-    /// The second recording's value there.
-    pub b: String,
-}
-
-impl fmt::Display for Divergence {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "recordings diverge at message {} on {} at t = {:.6} s",
-            self.index,
-            self.topic,
-            self.log_time as f64 * 1e-9
-        )?;
-        if !self.field.is_empty() {
-            write!(f, ", field {}", self.field)?;
-        }
-        write!(f, ": {} vs {}", self.a, self.b)
-    }
-}
-
-/// `s` cut to a readable length for a message.
-fn clip(s: String) -> String {
-    const MAX: usize = 240;
-    if s.len() <= MAX {
-        return s;
-    }
-    let mut end = MAX;
-    while !s.is_char_boundary(end) {
-        end -= 1;
-    }
-    format!("{}...", &s[..end])
-}
-
-/// The first differing leaf of two JSON values: (path, a, b).
-fn first_difference(a: &Value, b: &Value, path: &mut String) -> Option<(String, String, String)> {
-    match (a, b) {
-        (Value::Object(x), Value::Object(y)) => {
-            for (k, va) in x {
-                let n = path.len();
-                if !path.is_empty() {
-                    path.push('.');
-                }
-                path.push_str(k);
-                let found = match y.get(k) {
-                    Some(vb) => first_difference(va, vb, path),
-                    None => Some((path.clone(), va.to_string(), "<missing>".into())),
-                };
-                path.truncate(n);
-                if found.is_some() {
-                    return found;
-                }
+    let meta = RecordingMeta {
+        scenario_name: get("scenario_name")?,
+        scenario_toml: get("scenario_toml")?,
+        seed,
+        mobot_version: get("mobot_version")?,
+    };
+    if !meta.scenario_toml.trim().is_empty() {
+        // A scenario this version cannot parse is left to --verify to report.
+        if let Ok(s) = crate::scenario::parse(file, &meta.scenario_toml) {
+            if s.name != meta.scenario_name {
+                return Err(corrupt(format!(
+                    "its scenario_name `{}` is not the embedded scenario's name `{}`",
+                    meta.scenario_name.escape_debug(),
+                    s.name.escape_debug()
+                )));
             }
-            y.iter()
-                .find(|(k, _)| !x.contains_key(*k))
-                .map(|(k, vb)| (format!("{path}.{k}"), "<missing>".into(), vb.to_string()))
-        }
-        (Value::Array(x), Value::Array(y)) => {
-            for (i, (va, vb)) in x.iter().zip(y).enumerate() {
-                let n = path.len();
-                path.push_str(&format!("[{i}]"));
-                let found = first_difference(va, vb, path);
-                path.truncate(n);
-                if found.is_some() {
-                    return found;
-                }
-            }
-            (x.len() != y.len()).then(|| {
-                (
-                    format!("{path}.len"),
-                    x.len().to_string(),
-                    y.len().to_string(),
-                )
-            })
-        }
-        _ => (a != b).then(|| (path.clone(), a.to_string(), b.to_string())),
-    }
-}
-
-/// The first message at which `a` and `b` differ (topic, log time or content), or `None` when
-/// their message streams are identical. Metadata is not compared: a replay under another
-/// mobot version that reproduces every message is a match.
-pub fn first_divergence(a: &Recording, b: &Recording) -> Option<Divergence> {
-    let n = a.messages.len().max(b.messages.len());
-    for i in 0..n {
-        match (a.messages.get(i), b.messages.get(i)) {
-            (Some(x), Some(y)) => {
-                if x.topic != y.topic || x.log_time != y.log_time {
-                    return Some(Divergence {
-                        index: i,
-                        topic: x.topic.clone(),
-                        log_time: x.log_time,
-                        field: String::new(),
-                        a: format!("{} at {} ns", x.topic, x.log_time),
-                        b: format!("{} at {} ns", y.topic, y.log_time),
-                    });
-                }
-                if x.data != y.data {
-                    let (field, va, vb) =
-                        first_difference(&x.data, &y.data, &mut String::new()).unwrap_or_default();
-                    return Some(Divergence {
-                        index: i,
-                        topic: x.topic.clone(),
-                        log_time: x.log_time,
-                        field,
-                        a: clip(va),
-                        b: clip(vb),
-                    });
-                }
-            }
-            (Some(x), None) => {
-                return Some(Divergence {
-                    index: i,
-                    topic: x.topic.clone(),
-                    log_time: x.log_time,
-                    field: String::new(),
-                    a: clip(x.data.to_string()),
-                    b: "<none: the second recording ends here>".into(),
-                });
-            }
-            (None, Some(y)) => {
-                return Some(Divergence {
-                    index: i,
-                    topic: y.topic.clone(),
-                    log_time: y.log_time,
-                    field: String::new(),
-                    a: "<none: the first recording ends here>".into(),
-                    b: clip(y.data.to_string()),
-                });
-            }
-            (None, None) => break,
         }
     }
-    None
+    Ok(meta)
 }

@@ -30,7 +30,8 @@ pub struct RecordOptions {
     /// The whole scene (`/scene`) is sent again every this many simulated seconds, so a player
     /// that seeks finds it close by.
     pub scene_refresh_s: f64,
-    /// Target size of an MCAP chunk, bytes: a file cut off loses at most its last chunk.
+    /// Target size of an MCAP chunk, bytes: a file cut off loses at most its last chunk (0: no
+    /// chunks, every record written as it comes, for a stream read as it is written).
     pub chunk_size: u64,
 }
 
@@ -640,12 +641,13 @@ impl<W: Write + Seek> Recorder<W> {
             .compression(None)
             .profile(PROFILE)
             .library(LIBRARY)
+            .use_chunks(options.chunk_size > 0)
             .chunk_size(Some(options.chunk_size.max(1024)));
         let mut writer = opts.create(w).map_err(mcap_err)?;
         // The metadata first, outside any chunk: a file cut off anywhere later still says what
         // it is a recording of.
         let mut m = BTreeMap::new();
-        m.insert("format".to_string(), "1".to_string());
+        m.insert("format".to_string(), super::FORMAT.to_string());
         m.insert("scenario_name".to_string(), meta.scenario_name.clone());
         m.insert("scenario_toml".to_string(), meta.scenario_toml.clone());
         m.insert("seed".to_string(), meta.seed.to_string());
@@ -755,8 +757,12 @@ impl<W: Write + Seek> Recorder<W> {
         self.write_buf(channel, t_ns)
     }
 
-    /// Writes the message in `self.buf` on `channel` at `t_ns`.
+    /// Writes the message in `self.buf` on `channel`, logged at `t_ns` or at the time of the
+    /// tick being recorded if that is later: an event a core stamped during the tick is logged
+    /// with the tick (its `timestamp` keeps the core's time), so log times never go back and a
+    /// tick's messages share one log time.
     fn write_buf(&mut self, channel: u16, t_ns: u64) -> Result<(), RecordError> {
+        let t_ns = t_ns.max(self.now_ns);
         let header = mcap::records::MessageHeader {
             channel_id: channel,
             sequence: self.sequence,
