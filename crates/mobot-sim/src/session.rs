@@ -30,6 +30,14 @@ use crate::runner::{RobotId, Runner};
 use crate::scenario::{self, Follow, Scenario, ScenarioError};
 use crate::world::{BodyId, Pose};
 
+/// The time a scenario's file allows a run: its goal's timeout, or [`DEFAULT_TIMEOUT`].
+fn own_timeout(scenario: &Scenario) -> f64 {
+    scenario
+        .goal
+        .as_ref()
+        .map_or(DEFAULT_TIMEOUT, |g| g.timeout)
+}
+
 /// The timeout of a scenario without a goal, simulated seconds.
 pub const DEFAULT_TIMEOUT: f64 = 600.0;
 
@@ -366,10 +374,7 @@ impl Session {
             }
             None => None,
         };
-        let timeout = scenario
-            .goal
-            .as_ref()
-            .map_or(DEFAULT_TIMEOUT, |g| g.timeout);
+        let timeout = own_timeout(&scenario);
         let mut s = Session {
             impediments: vec![0; scenario.robots.len()],
             scenario,
@@ -423,12 +428,24 @@ impl Session {
         self.timeout
     }
 
-    /// Allows the run `seconds` of simulated time instead of the goal's timeout.
+    /// Allows the run `seconds` of simulated time instead of the goal's timeout: at most that
+    /// (the file's own limit), so that every run ends within the time its file allows.
     pub fn set_timeout(&mut self, seconds: f64) -> Result<(), SimError> {
         if !(seconds.is_finite() && seconds > 0.0) {
             return Err(SimError::InvalidArgument {
                 what: "timeout",
                 reason: format!("must be a positive number of seconds, got {seconds}"),
+            });
+        }
+        let limit = own_timeout(&self.scenario);
+        if seconds > limit {
+            return Err(SimError::InvalidArgument {
+                what: "timeout",
+                reason: format!(
+                    "{seconds} s is above the scenario's own limit, the {limit} s of {}'s \
+                     goal.timeout",
+                    self.scenario.file
+                ),
             });
         }
         self.timeout = seconds;
