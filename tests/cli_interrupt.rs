@@ -1,6 +1,6 @@
-//! Ctrl-C during `mobot run --record`: the run stops at the next tick with exit status 130, the
-//! summary says it was interrupted, and the recording is a finished MCAP file (footer and all)
-//! that `mobot replay --verify` re-simulates up to where it stopped.
+//! Ctrl-C (SIGINT) or SIGTERM during `mobot run --record`: the run stops at the next tick with
+//! exit status 130, the summary says it was interrupted, and the recording is a finished MCAP
+//! file (footer and all) that `mobot replay --verify` re-simulates up to where it stopped.
 //!
 //! The child starts with SIGINT *ignored*, as a background job (CI) starts it: the binary's
 //! handler must take over all the same.
@@ -25,7 +25,16 @@ fn mobot(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn ctrl_c_stops_the_run_with_130_and_leaves_a_finished_recording_that_verifies() {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-interrupt");
+    interrupt("INT");
+}
+
+#[test]
+fn sigterm_stops_the_run_as_ctrl_c_does() {
+    interrupt("TERM");
+}
+
+fn interrupt(signal: &str) {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-interrupt-{signal}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("interrupted.mcap");
@@ -33,7 +42,7 @@ fn ctrl_c_stops_the_run_with_130_and_leaves_a_finished_recording_that_verifies()
 
     // `trap '' INT` ignores SIGINT, and exec keeps it ignored: the CI case, on purpose.
     let mut child = Command::new("sh")
-        .args(["-c", "trap '' INT; exec \"$0\" \"$@\""])
+        .args(["-c", &format!("trap '' {signal}; exec \"$0\" \"$@\"")])
         .args([env!("CARGO_BIN_EXE_mobot"), "run", "couch-reorient"])
         .args(["--record", file_s])
         .stdout(Stdio::piped())
@@ -58,8 +67,11 @@ fn ctrl_c_stops_the_run_with_130_and_leaves_a_finished_recording_that_verifies()
         std::thread::sleep(Duration::from_millis(20));
     }
     let pid = child.id().to_string();
-    let kill = Command::new("kill").args(["-INT", &pid]).status().unwrap();
-    assert!(kill.success(), "kill -INT {pid}");
+    let kill = Command::new("kill")
+        .args([&format!("-{signal}"), &pid])
+        .status()
+        .unwrap();
+    assert!(kill.success(), "kill -{signal} {pid}");
     let out = child.wait_with_output().unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -67,7 +79,7 @@ fn ctrl_c_stops_the_run_with_130_and_leaves_a_finished_recording_that_verifies()
     assert_eq!(out.status.code(), Some(130), "{stdout}\n{stderr}");
     assert!(stdout.contains("stopped by Ctrl-C"), "{stdout}");
     assert!(stdout.contains("[interrupted]"), "{stdout}");
-    assert!(stdout.contains(&format!("recorded {file_s}")), "{stdout}");
+    assert!(stderr.contains(&format!("recorded {file_s}")), "{stderr}");
 
     // Finished: it ends with the footer's magic (not a file cut off mid-chunk).
     let bytes = std::fs::read(&file).unwrap();

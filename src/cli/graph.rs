@@ -9,6 +9,7 @@ use mobot_circuits::graph::CircuitGraph;
 use mobot_supermodularity::graph_svg;
 
 use super::Failure;
+use super::out::{note, out};
 
 /// The arguments of `mobot graph`.
 #[derive(Args, Debug)]
@@ -42,7 +43,7 @@ pub fn graph(args: &GraphArgs) -> Result<(), Failure> {
     g.write_dot(&mut dot)
         .expect("writing to a String cannot fail");
     if args.dot.is_none() && args.svg.is_none() {
-        print!("{dot}");
+        out(format_args!("{dot}"));
         return Ok(());
     }
     if let Some(path) = &args.dot {
@@ -57,6 +58,6 @@ pub fn graph(args: &GraphArgs) -> Result<(), Failure> {
 fn write(path: &Path, text: &str) -> Result<(), Failure> {
     std::fs::write(path, text)
         .map_err(|e| Failure::BadInput(format!("cannot write {}: {e}", path.display())))?;
-    eprintln!("wrote {}", path.display());
+    note!("wrote {}", path.display());
     Ok(())
 }

@@ -3,9 +3,12 @@
 
 mod graph;
 mod json;
+mod out;
+mod paths;
 mod progress;
 mod render;
 mod replay;
+mod resim;
 mod resources;
 mod run;
 mod scenarios;
@@ -44,8 +47,8 @@ enum Command {
     Render {
         /// The recording (.mcap).
         file: PathBuf,
-        /// The picture to write (.svg).
-        #[arg(short = 'o', long = "output", value_name = "OUT")]
+        /// The picture to write (.svg or .png).
+        #[arg(short = 'o', long = "output", value_name = "OUT.svg|OUT.png")]
         output: PathBuf,
     },
     /// A circuit's graph (sensors, computations, actuators, data paths): DOT on stdout, or
@@ -67,7 +70,7 @@ pub enum Failure {
     /// The goal was not met, a replay diverged, or the run failed: exit 1 (the message, if any,
     /// goes to stderr).
     Failed(Option<String>),
-    /// Ctrl-C stopped the run: exit 130, as shells report SIGINT.
+    /// Ctrl-C (or SIGTERM, or SIGHUP) stopped the run: exit 130, as shells report SIGINT.
     Interrupted,
 }
 
@@ -86,12 +89,12 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::BadInput(message)) => {
-            eprintln!("error: {message}");
+            out::status(format_args!("error: {}\n", out::escaped(&message)));
             ExitCode::from(2)
         }
         Err(Failure::Failed(message)) => {
             if let Some(m) = message {
-                eprintln!("{m}");
+                out::status(format_args!("{}\n", out::escaped(&m)));
             }
             ExitCode::from(1)
         }

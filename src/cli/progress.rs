@@ -26,7 +26,7 @@ impl Progress {
             .map(|s| s.progress_chars("=> "))
             .unwrap_or_else(|_| ProgressStyle::default_bar());
         bar.set_style(style);
-        bar.set_prefix(session.scenario().name.clone());
+        bar.set_prefix(super::out::escaped(&session.scenario().name));
         Progress { bar: Some(bar) }
     }
 

@@ -8,6 +8,7 @@ use mobot_supermodularity::resources::{self, Resources};
 use serde_json::{Value, json};
 
 use super::Failure;
+use super::out::{out, say};
 
 /// The arguments of `mobot resources`.
 #[derive(Args, Debug)]
@@ -38,9 +39,9 @@ pub fn resources(args: &ResourcesArgs) -> Result<(), Failure> {
     };
     if args.json {
         let rows: Vec<Value> = rows.iter().map(row).collect();
-        println!("{}", json!({ "seed": args.seed, "circuits": rows }));
+        say!("{}", json!({ "seed": args.seed, "circuits": rows }));
     } else {
-        print!("{}", resources::table(&rows));
+        out(format_args!("{}", resources::table(&rows)));
     }
     Ok(())
 }

@@ -14,6 +14,8 @@ use mobot_sim::record::{self, RecordError, Recorder, RecordingMeta};
 use mobot_sim::runner::Runner;
 use mobot_sim::session::{GoalStatus, Reason, Session, Summary};
 
+use super::out::{escaped, note, out, say};
+use super::paths::{Output, check_outputs};
 use super::progress::Progress;
 use super::render::bad_input;
 use super::{Failure, json};
@@ -29,10 +31,10 @@ pub struct RunArgs {
     /// Record the run as MCAP (opens in Foxglove; `mobot replay --verify` checks it).
     #[arg(long, value_name = "OUT.mcap")]
     pub record: Option<PathBuf>,
-    /// Draw a picture of the run.
-    #[arg(long, value_name = "OUT.svg")]
+    /// Draw a picture of the run (.svg or .png).
+    #[arg(long, value_name = "OUT.svg|OUT.png")]
     pub picture: Option<PathBuf>,
-    /// Simulated seconds allowed, instead of the goal's `timeout`.
+    /// Simulated seconds allowed, instead of the goal's `timeout` (at most that).
     #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
     pub timeout: Option<f64>,
     /// Print the summary as one JSON object (and no progress bar).
@@ -96,15 +98,13 @@ pub fn meta(session: &Session) -> RecordingMeta {
 
 /// `mobot run`.
 pub fn run(args: &RunArgs) -> Result<(), Failure> {
-    if let Some(p) = &args.picture {
-        check_extension(p, &["svg", "png"], "--picture")?;
-    }
+    check_paths(args)?;
     let mut session =
         Session::open(&args.scenario, args.seed).map_err(|e| Failure::BadInput(e.to_string()))?;
     if let Some(t) = args.timeout {
         session
             .set_timeout(t)
-            .map_err(|e| Failure::BadInput(e.to_string()))?;
+            .map_err(|e| Failure::BadInput(format!("--timeout {t}: {e}")))?;
     }
     let meta = meta(&session);
     let mut memory = Cursor::new(Vec::new());
@@ -121,8 +121,8 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let interrupted = Arc::new(AtomicBool::new(false));
     {
         let flag = interrupted.clone();
-        // A second handler cannot be installed (only in tests that call this twice): then
-        // Ctrl-C keeps its default, which ends the process.
+        // SIGINT, SIGTERM and SIGHUP alike (ctrlc's `termination`). A second handler cannot be
+        // installed (only in tests that call this twice): then they keep their default.
         let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
     }
     let progress = Progress::new(&session, !(args.quiet || args.json));
@@ -173,14 +173,16 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     }
 
     if args.json {
-        println!("{}", json::summary(&summary));
+        say!("{}", json::summary(&summary));
     } else if !args.quiet {
         print_summary(&summary);
+    }
+    if !args.quiet {
         if let Some(p) = &args.record {
-            println!("recorded {}", p.display());
+            note!("recorded {}", escaped(&p.display().to_string()));
         }
         if let Some(p) = &args.picture {
-            println!("drew {}", p.display());
+            note!("drew {}", escaped(&p.display().to_string()));
         }
     }
     match summary.reason {
@@ -190,26 +192,38 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     }
 }
 
-/// `path` must end in one of `exts`.
-pub fn check_extension(path: &Path, exts: &[&str], flag: &str) -> Result<(), Failure> {
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    match ext {
-        Some(e) if exts.contains(&e.as_str()) => Ok(()),
-        _ => Err(Failure::BadInput(format!(
-            "{flag} {}: the file name must end in .{}",
-            path.display(),
-            exts.join(" or .")
-        ))),
+/// The outputs checked before the run: a recording (.mcap) and a picture (.svg, .png), neither
+/// the other nor the scenario file.
+fn check_paths(args: &RunArgs) -> Result<(), Failure> {
+    let mut outputs = Vec::new();
+    if let Some(p) = &args.record {
+        outputs.push(Output {
+            flag: "--record",
+            path: p,
+            exts: &["mcap"],
+        });
     }
+    if let Some(p) = &args.picture {
+        outputs.push(Output {
+            flag: "--picture",
+            path: p,
+            exts: &["svg", "png"],
+        });
+    }
+    let input = Path::new(&args.scenario);
+    let inputs: &[(&str, &Path)] = if input.is_file() {
+        &[("the scenario file being run", input)]
+    } else {
+        &[]
+    };
+    check_outputs(&outputs, inputs)
 }
 
-/// The human-readable summary (a closed stdout, e.g. `| head`, is not an error worth a panic).
+/// The human-readable summary (names escaped).
 fn print_summary(s: &Summary) {
-    let mut out = std::io::stdout().lock();
-    let _ = write_summary(&mut out, s);
+    let mut text = Vec::new();
+    let _ = write_summary(&mut text, s);
+    out(format_args!("{}", String::from_utf8_lossy(&text)));
 }
 
 fn write_summary(out: &mut impl std::io::Write, s: &Summary) -> std::io::Result<()> {
@@ -218,13 +232,19 @@ fn write_summary(out: &mut impl std::io::Write, s: &Summary) -> std::io::Result<
         (false, Reason::Timeout) => "goal NOT met: time is up".to_string(),
         (false, Reason::Strayed) => "goal NOT met: the object left the path".to_string(),
         (false, Reason::Finished) => "goal NOT met: every program ended".to_string(),
-        (false, Reason::Interrupted) => "stopped by Ctrl-C".to_string(),
+        (false, Reason::Interrupted) => "stopped by Ctrl-C or SIGTERM".to_string(),
         (false, Reason::Until) => "goal NOT met".to_string(),
     };
     writeln!(
         out,
         "{} (seed {}): {verdict} [{}] at {:.1} s simulated in {:.2} s wall, {:.0}x real time, {} ticks",
-        s.scenario, s.seed, s.reason, s.sim_time_s, s.wall_time_s, s.realtime_factor, s.ticks
+        escaped(&s.scenario),
+        s.seed,
+        s.reason,
+        s.sim_time_s,
+        s.wall_time_s,
+        s.realtime_factor,
+        s.ticks
     )?;
     if let Some(g) = &s.goal {
         writeln!(out, "  goal: {}", goal_text(g))?;
@@ -233,17 +253,30 @@ fn write_summary(out: &mut impl std::io::Write, s: &Summary) -> std::io::Result<
         writeln!(
             out,
             "  {}: moved {:.0} mm, turned {:+.1}°, now at ({:.0}, {:.0}) mm heading {:.1}°",
-            o.name, o.distance, o.turned, o.pose[0], o.pose[1], o.pose[2]
+            escaped(&o.name),
+            o.distance,
+            o.turned,
+            o.pose[0],
+            o.pose[1],
+            o.pose[2]
         )?;
     }
     for r in &s.robots {
         writeln!(
             out,
             "  {}: {} impediments; bus {} writes sent, {} skipped by the cache, {} reads",
-            r.name, r.impediments, r.bus.writes_sent, r.bus.writes_skipped, r.bus.reads
+            escaped(&r.name),
+            r.impediments,
+            r.bus.writes_sent,
+            r.bus.writes_skipped,
+            r.bus.reads
         )?;
     }
-    let events: Vec<String> = s.events.iter().map(|(k, n)| format!("{k} {n}")).collect();
+    let events: Vec<String> = s
+        .events
+        .iter()
+        .map(|(k, n)| format!("{} {n}", escaped(k)))
+        .collect();
     writeln!(out, "  events: {}", events.join(", "))?;
     Ok(())
 }
@@ -251,18 +284,24 @@ fn write_summary(out: &mut impl std::io::Write, s: &Summary) -> std::io::Result<
 fn goal_text(g: &GoalStatus) -> String {
     let mut parts = Vec::new();
     if let Some((t, need)) = g.turned {
-        parts.push(format!("{} turned {t:.1}° of {need:.0}°", g.object));
+        parts.push(format!(
+            "{} turned {t:.1}° of {need:.0}°",
+            escaped(&g.object)
+        ));
     }
     if let Some((d, tol)) = g.reach {
         parts.push(format!(
             "{} is {d:.0} mm from the target (within {tol:.0} mm)",
-            g.object
+            escaped(&g.object)
         ));
     }
     if let Some(f) = g.follow {
         parts.push(format!(
             "{} strayed at most {:.0} mm from the path (within {:.0} mm), {:.0} mm from its end",
-            g.object, f.worst, f.tolerance, f.to_end
+            escaped(&g.object),
+            f.worst,
+            f.tolerance,
+            f.to_end
         ));
     }
     parts.join("; ")

@@ -16,6 +16,7 @@ use mobot_supermodularity::spaces::Circuit;
 use mobot_supermodularity::wilson::Estimate;
 
 use super::Failure;
+use super::out::say;
 
 /// The arguments of `mobot supermodularity`.
 #[derive(Args, Debug)]
@@ -96,19 +97,28 @@ fn to_json(m: &Measurement, wall: f64) -> Value {
 
 fn print_text(m: &Measurement, wall: f64) {
     let e = &m.estimate;
-    println!(
+    say!(
         "{}: {}/{} functioned correctly, fraction {:.3}, 95% Wilson interval [{:.3}, {:.3}]",
-        m.circuit, e.successes, e.trials, e.fraction, e.low, e.high
+        m.circuit,
+        e.successes,
+        e.trials,
+        e.fraction,
+        e.low,
+        e.high
     );
     for (model, e) in &m.per_model {
-        println!(
+        say!(
             "  {model}: {}/{}, {:.3} [{:.3}, {:.3}]",
-            e.successes, e.trials, e.fraction, e.low, e.high
+            e.successes,
+            e.trials,
+            e.fraction,
+            e.low,
+            e.high
         );
     }
-    println!("  space: {}", m.circuit.space());
-    println!("  spec: {}", m.circuit.spec());
-    println!(
+    say!("  space: {}", m.circuit.space());
+    say!("  spec: {}", m.circuit.spec());
+    say!(
         "  {:.1} s wall, {:.2} samples/s on {} jobs (seed {}, models {})",
         wall,
         e.trials as f64 / wall,
@@ -156,14 +166,14 @@ pub fn supermodularity(args: &SupermodularityArgs) -> Result<(), Failure> {
                 "order": pairs.iter().map(|&(a, b)| json!([ms[a].circuit.name(), ms[b].circuit.name()])).collect::<Vec<_>>(),
             })
         };
-        println!("{v}");
+        say!("{v}");
     } else if results.len() > 1 {
-        println!("partial order (non-overlapping 95% intervals; lower < higher):");
+        say!("partial order (non-overlapping 95% intervals; lower < higher):");
         if pairs.is_empty() {
-            println!("  none: every pair of intervals overlaps (more samples narrow them)");
+            say!("  none: every pair of intervals overlaps (more samples narrow them)");
         }
         for &(a, b) in &pairs {
-            println!("  {} < {}", ms[a].circuit, ms[b].circuit);
+            say!("  {} < {}", ms[a].circuit, ms[b].circuit);
         }
     }
     if let Some(path) = &args.picture {
