@@ -278,3 +278,41 @@ fn replaying_dev_zero_in_300_mb_ends_with_exit_2() {
         "{err}"
     );
 }
+
+#[test]
+fn an_unknown_format_or_a_scenario_name_that_disagrees_is_an_error() {
+    let d = dir("meta");
+    let good = d.join("good.mcap");
+    record(&good, Some(1.0));
+    let bytes = std::fs::read(&good).unwrap();
+    // The metadata's `format` = "1" (a map entry: key and value, each with its u32 length).
+    let key = b"\x06\x00\x00\x00format\x01\x00\x00\x001";
+    let at = bytes.windows(key.len()).position(|w| w == key).unwrap();
+    let mut b = bytes.clone();
+    b[at + key.len() - 1] = b'9';
+    let future = d.join("format9.mcap");
+    std::fs::write(&future, &b).unwrap();
+    for args in [
+        vec!["replay", s(&future)],
+        vec!["replay", s(&future), "--verify"],
+    ] {
+        let o = mobot(&args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("format is `9`"), "{err}");
+    }
+    // A scenario_name of the same length that is not the embedded scenario's.
+    let key = b"\x0d\x00\x00\x00scenario_name\x05\x00\x00\x00align";
+    let at = bytes.windows(key.len()).position(|w| w == key).unwrap();
+    let mut b = bytes.clone();
+    b[at + key.len() - 5..at + key.len()].copy_from_slice(b"other");
+    let lying = d.join("name.mcap");
+    std::fs::write(&lying, &b).unwrap();
+    let o = mobot(&["replay", s(&lying)]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("scenario_name `other`") && err.contains("`align`"),
+        "{err}"
+    );
+}
