@@ -63,6 +63,7 @@ mod frame;
 mod json;
 mod reader;
 mod render;
+mod scene;
 pub mod schema;
 mod writer;
 

@@ -11,7 +11,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use super::writer::ROBOT_COLOURS;
+use super::scene::ROBOT_COLOURS;
 use super::{RecordError, Recording, io_error};
 
 /// How to draw.
