@@ -31,12 +31,10 @@
 //! zero (a stop, a drive the other way) while something holds the robot back starts its ramp
 //! from the velocity the robot has: the anti-windup of a rate-limited reference, so a robot
 //! stopped against a wall can back off at once. The servo asks for the generalised force
-//! that would bring the measured velocity to `v_ref` within the step, the contacts' push
-//! included, `F_req = m (v_ref − v − Δv_c)/dt` (or `I (ω_ref − ω − Δω_c)/dt`; `Δv_c` is what
-//! the contacts added in the last step, and they add it again in this step's solve), and
-//! applies it clamped to the torque limit: a load within the limit is held, not crept under.
-//! It is therefore a very stiff servo that saturates whenever the axis lags its reference by
-//! more than `F_max·dt/m` (12 mm/s for TOMMY at the default torque).
+//! that would bring the measured velocity to `v_ref` within the step,
+//! `F_req = m (v_ref − v)/dt` (or `I (ω_ref − ω)/dt`), and applies it clamped to the torque
+//! limit. It is therefore a very stiff servo that saturates whenever the axis lags its
+//! reference by more than `F_max·dt/m` (12 mm/s for TOMMY at the default torque).
 //!
 //! **Stall detector** (footnote 7, the impediment signal): while a `Velocity` or `Distance`
 //! drive runs, if the servo is saturated (`|F_req| > F_max`) for `stall_debounce` seconds without
@@ -466,8 +464,11 @@ impl RobotSpec {
 
     /// The `pusher` probe as a robot on the bus: a 20 mm disc that "moves as commanded regardless
     /// of load" (the mechanics tests' probe): 1 kN per torque unit (180 kN at the default), so no
-    /// furniture stalls it, wheels that never slip sideways, perfect encoders, no sonar. A stall
-    /// still ends a motion when it meets something fixed.
+    /// furniture stalls it, wheels that never slip sideways, a heading the contact's friction
+    /// cannot kick (a rotational inertia of 1 kg·m²: the disc's own, 0.0004 kg·m², would turn a
+    /// few tenths of a degree at every contact before its servo answered), perfect encoders, no
+    /// sonar. A stall still ends a motion when it meets something
+    /// fixed.
     pub fn pusher() -> Self {
         let radius = 0.02;
         let mass = 2.0;
@@ -476,7 +477,7 @@ impl RobotSpec {
             model: "pusher",
             chassis,
             mass,
-            inertia: chassis.uniform_inertia(mass),
+            inertia: PROBE_INERTIA,
             wheel_grip: 1.0e4,
             turn_scrub: 0.0,
             surface_friction: crate::world::GRIPPY,
@@ -730,7 +731,6 @@ impl RobotModule {
         // after this impulse), as an object's floor friction is solved: a side load the grip
         // can hold leaves the robot still. (Against the motion alone, such a load crept the
         // robot sideways by F·dt/m a step.)
-        let contact_along = c * contact[0] + s * contact[1];
         let contact_side = -s * contact[0] + c * contact[1];
         let j_max = self.spec.wheel_grip * m * g * dt;
         let j_side = (-m * (v_side + contact_side)).clamp(-j_max, j_max);
@@ -741,9 +741,9 @@ impl RobotModule {
             let speed = self.param_si(axis, ParamKind::Speed);
             let accel = self.param_si(axis, ParamKind::Accel);
             let limit = self.param_si(axis, ParamKind::Torque);
-            let (v, load, inertia, scale) = match axis {
-                Axis::Translation => (v_along, contact_along, m, self.scale[0]),
-                Axis::Rotation => (w, contact[2], inertia, self.scale[1]),
+            let (v, inertia, scale) = match axis {
+                Axis::Translation => (v_along, m, self.scale[0]),
+                Axis::Rotation => (w, inertia, self.scale[1]),
             };
             // The servo regulates what its encoder measures.
             let measured = v * scale;
@@ -753,7 +753,6 @@ impl RobotModule {
                 accel,
                 limit,
                 measured,
-                load * scale,
                 inertia,
                 dt,
                 debounce,
@@ -916,12 +915,13 @@ impl RobotModule {
     }
 }
 
+/// The `pusher` probe's rotational inertia, kg·m² (see [`RobotSpec::pusher`]).
+const PROBE_INERTIA: f64 = 1.0;
+
 /// Time constant of the servos' integral action, seconds.
 pub const SERVO_INTEGRAL_TIME: f64 = 0.02;
 
-/// One physics step of one axis's servo; returns the force (or torque) applied. `v` is the
-/// velocity its encoder measures, `load` what the contacts will add to it in this step's solve
-/// (after the servo's impulse; the last step's contact velocity change, in the same units).
+/// One physics step of one axis's servo; returns the force (or torque) applied.
 #[allow(clippy::too_many_arguments)] // one servo's inputs, kept as plain numbers
 fn servo(
     a: &mut AxisState,
@@ -929,7 +929,6 @@ fn servo(
     accel: f64,
     limit: f64,
     v: f64,
-    load: f64,
     inertia: f64,
     dt: f64,
     debounce: f64,
@@ -980,13 +979,9 @@ fn servo(
     // against a heavy object asks for only inertia·v/dt, neither moving it nor saturating (so it
     // would never stall either); with it the servo holds its speed under load and a load beyond
     // the limit saturates it.
-    // The contacts' push is solved with the servo's, as the wheels' grip is: the servo asks for
-    // what reaches `v_ref` after the contacts have added `load`, so a load within the limit
-    // is held from the step it arrives instead of creeping the axis by load·dt/m a step until
-    // the integral term has caught up.
     let error = a.v_ref - v;
     a.bias = (a.bias + inertia * error / SERVO_INTEGRAL_TIME).clamp(-limit, limit);
-    let required = inertia * (error - load) / dt + a.bias;
+    let required = inertia * error / dt + a.bias;
     let effort = required.clamp(-limit, limit);
     let saturated = required.abs() > limit;
     let running = matches!(a.mode, Mode::Velocity(_) | Mode::Distance(_));
