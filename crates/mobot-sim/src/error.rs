@@ -29,6 +29,15 @@ pub enum BlowUpCause {
     },
     /// rapier disabled the body because its state went non-finite inside the step.
     Quarantined,
+    /// The body left the world's valid range ([`crate::limits::MAX_COORDINATE`]).
+    OutOfRange {
+        /// Where it was, mm.
+        x_mm: f64,
+        /// Where it was, mm.
+        y_mm: f64,
+        /// The range, ± mm on each axis.
+        limit_mm: f64,
+    },
 }
 
 /// A physics blow-up: the world stops rather than continue from a state that means nothing.
@@ -82,6 +91,15 @@ impl fmt::Display for BlowUpCause {
                 write!(f, "runaway spin {spin:.3e} rad/s (limit {limit} rad/s)")
             }
             BlowUpCause::Quarantined => write!(f, "state went non-finite inside the physics step"),
+            BlowUpCause::OutOfRange {
+                x_mm,
+                y_mm,
+                limit_mm,
+            } => write!(
+                f,
+                "left the world's valid range (±{limit_mm} mm on each axis) at \
+                 ({x_mm:.0}, {y_mm:.0}) mm"
+            ),
         }
     }
 }

@@ -18,6 +18,7 @@
 pub mod builtin;
 pub mod error;
 pub mod friction;
+pub mod limits;
 pub mod load;
 pub mod programs;
 pub mod record;

@@ -2,14 +2,19 @@
 //! as success. Values are in the public units (mm, degrees, kg, seconds).
 //!
 //! A mistake is an error that names the file, the line and column, and the key (`robot[2].mass`),
-//! never a silently ignored key or a clamped value.
+//! never a silently ignored key, extra array element or clamped value. The ranges (the world's:
+//! positions within ±16 m of the origin; rates, masses, sizes, counts, file size) and their
+//! checks are [`crate::limits`]'s, shared with the Python package.
 
+use std::collections::HashSet;
 use std::fmt;
 use std::ops::Range;
 use std::path::Path;
 
 use serde::Deserialize;
 use toml::Spanned;
+
+use crate::limits::{self, Exact, SIZE};
 
 /// The robot models a scenario may name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
@@ -336,25 +341,50 @@ impl std::error::Error for ScenarioError {}
 
 /// Reads and checks the scenario file at `path`.
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
-        file: file.clone(),
+    parse(&path.display().to_string(), &read(path)?)
+}
+
+/// The text of the scenario file at `path`; a file larger than [`limits::MAX_FILE_BYTES`] is
+/// refused after reading no more than that.
+pub fn read(path: &Path) -> Result<String, ScenarioError> {
+    use std::io::Read;
+    let whole = |message: String| ScenarioError {
+        file: path.display().to_string(),
         line: 0,
         column: 0,
         key: String::new(),
-        message: format!("cannot read the scenario file: {e}"),
-    })?;
-    parse(&file, &text)
+        message,
+    };
+    let cannot = |e: std::io::Error| whole(format!("cannot read the scenario file: {e}"));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(limits::MAX_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    limits::file_size(bytes.len()).map_err(whole)?;
+    String::from_utf8(bytes)
+        .map_err(|e| cannot(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
 /// Parses and checks scenario `text`; `file` names it in errors.
 pub fn parse(file: &str, text: &str) -> Result<Scenario, ScenarioError> {
+    if let Err(message) = limits::file_size(text.len()) {
+        return Err(ScenarioError {
+            file: file.to_string(),
+            line: 0,
+            column: 0,
+            key: String::new(),
+            message,
+        });
+    }
     let raw: raw::Scenario = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         Source { file, text }.error(span, e.message().trim_end())
     })?;
     Check {
         src: Source { file, text },
+        newlines: text.match_indices('\n').map(|(i, _)| i).collect(),
     }
     .scenario(raw)
 }
@@ -459,6 +489,7 @@ fn bracket_balance(line: &str) -> i32 {
 /// The file as serde reads it: every key known, spans kept for the values that get checked.
 mod raw {
     use super::{Model, Program, RoleEntry, SlideEntry, Spanned};
+    use crate::limits::Exact;
     use serde::Deserialize;
 
     #[derive(Deserialize)]
@@ -494,7 +525,7 @@ mod raw {
     pub struct Robot {
         pub name: Spanned<String>,
         pub model: Model,
-        pub pose: Spanned<[f64; 3]>,
+        pub pose: Spanned<Exact<3>>,
         #[serde(default = "idle")]
         pub program: Spanned<Program>,
         #[serde(default)]
@@ -508,7 +539,7 @@ mod raw {
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Params {
-        pub path: Option<Spanned<Vec<[f64; 2]>>>,
+        pub path: Option<Spanned<Vec<Exact<2>>>>,
         pub vel: Option<Spanned<f64>>,
         pub accel: Option<Spanned<f64>>,
         pub torque: Option<Spanned<f64>>,
@@ -523,7 +554,7 @@ mod raw {
         pub fine: Option<Spanned<bool>>,
         pub retrack: Option<Spanned<f64>>,
         pub role: Option<Spanned<RoleEntry>>,
-        pub plan: Option<Spanned<Vec<Vec<[f64; 2]>>>>,
+        pub plan: Option<Spanned<Vec<Vec<Exact<2>>>>>,
     }
 
     #[derive(Deserialize)]
@@ -531,21 +562,21 @@ mod raw {
     pub struct Object {
         pub name: Spanned<String>,
         pub shape: Spanned<String>,
-        pub size: Option<Spanned<[f64; 2]>>,
-        pub points: Option<Spanned<Vec<[f64; 2]>>>,
-        pub pose: Spanned<[f64; 3]>,
+        pub size: Option<Spanned<Exact<2>>>,
+        pub points: Option<Spanned<Vec<Exact<2>>>>,
+        pub pose: Spanned<Exact<3>>,
         pub mass: Spanned<f64>,
         pub friction: Option<Spanned<f64>>,
         pub surface_friction: Option<Spanned<f64>>,
-        pub cof: Option<Spanned<[f64; 2]>>,
+        pub cof: Option<Spanned<Exact<2>>>,
     }
 
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Wall {
         pub name: Spanned<String>,
-        pub start: Spanned<[f64; 2]>,
-        pub end: Spanned<[f64; 2]>,
+        pub start: Spanned<Exact<2>>,
+        pub end: Spanned<Exact<2>>,
         pub thickness: Option<Spanned<f64>>,
     }
 
@@ -554,7 +585,7 @@ mod raw {
     pub struct Goal {
         pub object: Option<Spanned<String>>,
         pub turned: Option<Spanned<f64>>,
-        pub reach: Option<Spanned<[f64; 3]>>,
+        pub reach: Option<Spanned<Exact<3>>>,
         pub follow: Option<Spanned<Follow>>,
         pub timeout: Option<Spanned<f64>>,
     }
@@ -562,7 +593,7 @@ mod raw {
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Follow {
-        pub path: Spanned<Vec<[f64; 2]>>,
+        pub path: Spanned<Vec<Exact<2>>>,
         pub tolerance_mm: Spanned<f64>,
     }
 }
@@ -571,21 +602,9 @@ mod raw {
 /// need, goals that name an object of the file.
 struct Check<'a> {
     src: Source<'a>,
+    /// Byte offsets of the text's line ends.
+    newlines: Vec<usize>,
 }
-
-/// Largest coordinate or angle, mm or degrees: 1 km, and ten turns (the physics runs in f32,
-/// which keeps millimetres only to about 10 km from the origin).
-const MAX_COORDINATE: f64 = 1.0e6;
-/// Physics rates, Hz: slower than 10 Hz cannot resolve a push; faster than 100 kHz only burns time.
-const PHYSICS_HZ: (f64, f64) = (10.0, 100_000.0);
-/// Friction coefficients: rubber on concrete is about 1; above 5 is no floor or surface.
-const MAX_FRICTION: f64 = 5.0;
-/// Masses, kg: from a few grams to ten tonnes (f32 keeps the contact solve sound).
-const MASS: (f64, f64) = (0.001, 10_000.0);
-/// Sizes (box sides, wall thickness), mm: 1 mm to 100 m.
-const SIZE: (f64, f64) = (1.0, 100_000.0);
-/// Longest goal timeout, simulated seconds (a day).
-const MAX_TIMEOUT: f64 = 86_400.0;
 
 /// Program speeds, mm/s: TOMMY's drive tops out well below 2 m/s.
 const MAX_SPEED: f64 = 2000.0;
@@ -619,8 +638,9 @@ const DEFAULT_WALL_THICKNESS: f64 = 100.0;
 const DEFAULT_TIMEOUT: f64 = 600.0;
 
 impl Check<'_> {
+    /// The 1-based line of `v` (by binary search: a file of many bodies asks once per body).
     fn line<T>(&self, v: &Spanned<T>) -> usize {
-        self.src.error(v.span(), "").line
+        self.newlines.partition_point(|&n| n < v.span().start) + 1
     }
 
     fn fail<T>(&self, span: Range<usize>, message: impl Into<String>) -> Result<T, ScenarioError> {
@@ -645,70 +665,43 @@ impl Check<'_> {
         }
     }
 
-    /// A value in `[lo, hi]`; `what` says what the value is.
-    fn within(&self, v: &Spanned<f64>, lo: f64, hi: f64, what: &str) -> Result<f64, ScenarioError> {
-        let x = self.finite(v)?;
-        if (lo..=hi).contains(&x) {
-            Ok(x)
-        } else {
-            self.fail(
-                v.span(),
-                format!("must be between {lo} and {hi} ({what}), got {x}"),
-            )
-        }
+    /// A value in `range`.
+    fn within(&self, v: &Spanned<f64>, range: limits::Range) -> Result<f64, ScenarioError> {
+        self.checked(v, |x| range.check(*x))
     }
 
-    fn finite_all<const N: usize>(&self, v: &Spanned<[f64; N]>) -> Result<[f64; N], ScenarioError> {
-        let a = *v.get_ref();
-        match a
-            .iter()
-            .find(|x| !x.is_finite() || x.abs() > MAX_COORDINATE)
-        {
-            Some(x) if x.is_finite() => self.fail(
-                v.span(),
-                format!("every value must be within ±{MAX_COORDINATE} (mm, or degrees), got {x}"),
-            ),
-            Some(x) => self.fail(
-                v.span(),
-                format!("every value must be a finite number, got {x}"),
-            ),
-            None => Ok(a),
-        }
+    /// `v` checked by `check` (a function of [`limits`]), the error at `v`.
+    fn checked<T, U>(
+        &self,
+        v: &Spanned<T>,
+        check: impl FnOnce(&T) -> Result<U, String>,
+    ) -> Result<U, ScenarioError> {
+        check(v.get_ref()).or_else(|m| self.fail(v.span(), m))
     }
 
+    /// A path of at least `least` points, each in the world's range.
     fn path(
         &self,
-        v: &Spanned<Vec<[f64; 2]>>,
+        v: &Spanned<Vec<Exact<2>>>,
         least: usize,
     ) -> Result<Vec<[f64; 2]>, ScenarioError> {
-        let p = v.get_ref();
-        if p.len() < least {
-            return self.fail(
-                v.span(),
-                format!("needs at least {least} points, got {}", p.len()),
-            );
-        }
-        if p.iter()
-            .flatten()
-            .any(|x| !x.is_finite() || x.abs() > MAX_COORDINATE)
-        {
-            return self.fail(
-                v.span(),
-                format!("every coordinate must be a finite number within ±{MAX_COORDINATE} mm"),
-            );
-        }
-        Ok(p.clone())
+        let p = limits::points(v.get_ref());
+        self.checked(v, |_| limits::path(&p, least))?;
+        Ok(p)
     }
 
-    fn name(&self, v: &Spanned<String>, seen: &mut Vec<String>) -> Result<String, ScenarioError> {
+    fn name(
+        &self,
+        v: &Spanned<String>,
+        seen: &mut HashSet<String>,
+    ) -> Result<String, ScenarioError> {
         let n = v.get_ref().trim();
         if n.is_empty() {
             return self.fail(v.span(), "must not be empty");
         }
-        if seen.iter().any(|s| s == n) {
+        if !seen.insert(n.to_string()) {
             return self.fail(v.span(), format!("the name `{n}` is used twice"));
         }
-        seen.push(n.to_string());
         Ok(n.to_string())
     }
 
@@ -728,7 +721,17 @@ impl Check<'_> {
             }
         };
         let world = self.world(raw.world)?;
-        let mut names = Vec::new();
+        let bodies = raw.robot.iter().map(|r| &r.name);
+        let bodies = bodies.chain(raw.object.iter().map(|o| &o.name));
+        if let Some((n, name)) = bodies
+            .chain(raw.wall.iter().map(|w| &w.name))
+            .enumerate()
+            .nth(limits::MAX_BODIES)
+        {
+            let count = raw.robot.len() + raw.object.len() + raw.wall.len();
+            self.checked(name, |_| limits::body_count(count.max(n + 1)))?;
+        }
+        let mut names = HashSet::new();
         let robots = raw
             .robot
             .iter()
@@ -765,36 +768,31 @@ impl Check<'_> {
         let mut w = WorldEntry::default();
         let Some(raw) = raw else { return Ok(w) };
         if let Some(v) = &raw.physics_hz {
-            w.physics_hz =
-                self.within(v, PHYSICS_HZ.0, PHYSICS_HZ.1, "physics steps per second")?;
+            w.physics_hz = self.finite(v)?;
         }
         if let Some(v) = &raw.control_hz {
-            w.control_hz = self.positive(v)?;
+            w.control_hz = self.finite(v)?;
         }
         if let Some(v) = &raw.floor_friction {
-            w.floor_friction = self.within(v, 0.0, MAX_FRICTION, "a friction coefficient")?;
+            w.floor_friction = self.within(v, limits::FRICTION)?;
         }
-        let ratio = w.physics_hz / w.control_hz;
-        if ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9 {
-            let span = raw
-                .control_hz
-                .as_ref()
-                .or(raw.physics_hz.as_ref())
-                .map_or(0..0, Spanned::span);
-            return self.fail(
-                span,
-                format!(
-                    "the control rate ({} Hz) must divide the physics rate ({} Hz)",
-                    w.control_hz, w.physics_hz
-                ),
-            );
+        if let Err((what, message)) = limits::rates(w.physics_hz, w.control_hz) {
+            let span = match what {
+                "physics_hz" => raw.physics_hz.as_ref(),
+                _ => raw.control_hz.as_ref().or(raw.physics_hz.as_ref()),
+            };
+            return self.fail(span.map_or(0..0, Spanned::span), message);
         }
         Ok(w)
     }
 
-    fn robot(&self, r: &raw::Robot, names: &mut Vec<String>) -> Result<RobotEntry, ScenarioError> {
+    fn robot(
+        &self,
+        r: &raw::Robot,
+        names: &mut HashSet<String>,
+    ) -> Result<RobotEntry, ScenarioError> {
         let name = self.name(&r.name, names)?;
-        let pose = self.finite_all(&r.pose)?;
+        let pose = self.checked(&r.pose, |p| limits::pose(p.0))?;
         let program = *r.program.get_ref();
         let path = match (&r.params, program) {
             (Some(p), Program::Steerer) => match &p.get_ref().path {
@@ -864,10 +862,10 @@ impl Check<'_> {
     /// and within its range. (`path` is checked by the caller.)
     fn params(&self, p: &raw::Params, program: Program) -> Result<Params, ScenarioError> {
         let takes = program.params();
-        let num = |key: &str, v: &Option<Spanned<f64>>, lo: f64, hi: f64, what: &str| match v {
+        let num = |key: &str, v: &Option<Spanned<f64>>, lo: f64, hi: f64, what| match v {
             None => Ok(None),
             Some(v) if !takes.contains(&key) => self.fail(v.span(), not_taken(key, program)),
-            Some(v) => self.within(v, lo, hi, what).map(Some),
+            Some(v) => self.within(v, limits::Range { lo, hi, what }).map(Some),
         };
         let slide = match &p.slide {
             Some(s) if !takes.contains(&"slide") => {
@@ -899,11 +897,11 @@ impl Check<'_> {
             )?,
             approach_vel: num("approach_vel", &p.approach_vel, 1.0, MAX_SPEED, "mm/s")?,
             rotate_vel: num("rotate_vel", &p.rotate_vel, 0.1, MAX_TURN_RATE, "°/s")?,
-            reach: num("reach", &p.reach, 1.0, SIZE.1, "millimetres")?,
-            push: num("push", &p.push, 0.0, SIZE.1, "millimetres")?,
+            reach: num("reach", &p.reach, 1.0, SIZE.hi, "millimetres")?,
+            push: num("push", &p.push, 0.0, SIZE.hi, "millimetres")?,
             angle: num("angle", &p.angle, 0.0, 89.0, "degrees off the face normal")?,
             slide,
-            step: num("step", &p.step, 1.0, SIZE.1, "millimetres")?,
+            step: num("step", &p.step, 1.0, SIZE.hi, "millimetres")?,
             tolerance: num("tolerance", &p.tolerance, 0.1, 90.0, "degrees")?,
             fine,
             retrack: num("retrack", &p.retrack, 0.0, 80.0, "degrees")?,
@@ -915,28 +913,13 @@ impl Check<'_> {
         &self,
         o: &raw::Object,
         floor_friction: f64,
-        names: &mut Vec<String>,
+        names: &mut HashSet<String>,
     ) -> Result<ObjectEntry, ScenarioError> {
         let name = self.name(&o.name, names)?;
         let shape = match o.shape.get_ref().as_str() {
             "box" => match &o.size {
                 Some(size) => {
-                    let s = self.finite_all(size)?;
-                    if s.iter().any(|x| !(SIZE.0..=SIZE.1).contains(x)) {
-                        return self.fail(
-                            size.span(),
-                            format!(
-                                "width and depth must be between {} and {} mm, got {s:?}",
-                                SIZE.0, SIZE.1
-                            ),
-                        );
-                    }
-                    if s[0].max(s[1]) > 1000.0 * s[0].min(s[1]) {
-                        return self.fail(
-                            size.span(),
-                            format!("a box at most 1000 times longer than wide, got {s:?}"),
-                        );
-                    }
+                    let s = self.checked(size, |s| limits::box_size(s.0))?;
                     ShapeEntry::Box { size: s }
                 }
                 None => return self.fail(o.shape.span(), "a box needs `size = [width, depth]`"),
@@ -945,7 +928,8 @@ impl Check<'_> {
             "file-cabinet" => ShapeEntry::FileCabinet,
             "polygon" => match &o.points {
                 Some(points) => {
-                    let p = self.path(points, 3)?;
+                    let p = limits::points(points.get_ref());
+                    self.checked(points, |_| limits::polygon(&p))?;
                     if polygon_area(&p).abs() < 1.0 {
                         return self
                             .fail(points.span(), "the polygon has no area (points on a line?)");
@@ -975,34 +959,30 @@ impl Check<'_> {
             name,
             line: self.line(&o.name),
             shape,
-            pose: self.finite_all(&o.pose)?,
-            mass: self.within(&o.mass, MASS.0, MASS.1, "kilograms")?,
+            pose: self.checked(&o.pose, |p| limits::pose(p.0))?,
+            mass: self.within(&o.mass, limits::MASS)?,
             friction: match &o.friction {
-                Some(f) => self.within(f, 0.0, MAX_FRICTION, "a friction coefficient")?,
+                Some(f) => self.within(f, limits::FRICTION)?,
                 None => floor_friction,
             },
             surface_friction: match &o.surface_friction {
-                Some(f) => self.within(f, 0.0, MAX_FRICTION, "a friction coefficient")?,
+                Some(f) => self.within(f, limits::FRICTION)?,
                 None => DEFAULT_SURFACE_FRICTION,
             },
             cof: match &o.cof {
-                Some(c) => self.finite_all(c)?,
+                Some(c) => self.checked(c, |c| limits::offset(c.0))?,
                 None => [0.0, 0.0],
             },
         })
     }
 
-    fn wall(&self, w: &raw::Wall, names: &mut Vec<String>) -> Result<WallEntry, ScenarioError> {
+    fn wall(&self, w: &raw::Wall, names: &mut HashSet<String>) -> Result<WallEntry, ScenarioError> {
         let name = self.name(&w.name, names)?;
-        let (start, end) = (self.finite_all(&w.start)?, self.finite_all(&w.end)?);
-        if (end[0] - start[0]).hypot(end[1] - start[1]) < SIZE.0 {
-            return self.fail(
-                w.end.span(),
-                format!("a wall's ends must be at least {} mm apart", SIZE.0),
-            );
-        }
+        let start = self.checked(&w.start, |p| limits::position(p.0))?;
+        let end = self.checked(&w.end, |p| limits::position(p.0))?;
+        self.checked(&w.end, |_| limits::wall_ends(start, end))?;
         let thickness = match &w.thickness {
-            Some(t) => self.within(t, SIZE.0, SIZE.1, "millimetres")?,
+            Some(t) => self.within(t, limits::SIZE)?,
             None => DEFAULT_WALL_THICKNESS,
         };
         Ok(WallEntry {
@@ -1036,7 +1016,7 @@ impl Check<'_> {
         }
         let reach = match &raw.reach {
             Some(r) => {
-                let v = self.finite_all(r)?;
+                let v = self.checked(r, |r| limits::position([r.0[0], r.0[1]]).map(|_| r.0))?;
                 if v[2] <= 0.0 {
                     return self.fail(r.span(), "the tolerance (third value) must be positive");
                 }
@@ -1063,7 +1043,7 @@ impl Check<'_> {
             reach,
             follow,
             timeout: match &raw.timeout {
-                Some(t) => self.within(t, 0.001, MAX_TIMEOUT, "simulated seconds")?,
+                Some(t) => self.within(t, limits::TIMEOUT)?,
                 None => DEFAULT_TIMEOUT,
             },
         })

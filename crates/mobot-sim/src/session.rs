@@ -202,8 +202,7 @@ impl Source {
     /// The scenario file at `path`.
     pub fn file(path: &Path) -> Result<Source, ScenarioError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| whole_file(&file, format!("cannot read the scenario file: {e}")))?;
+        let text = scenario::read(path)?;
         Ok(Source { file, text })
     }
 

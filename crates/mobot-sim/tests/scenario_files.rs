@@ -513,3 +513,220 @@ fn retrack_is_a_parameter_of_async_online_only() {
         assert_eq!(e.line, line_of(&text, key_line), "{e}");
     }
 }
+
+/// `(from, to, key, says)`: the good file with `from` replaced by `to` is an error at the changed
+/// line naming `key` and saying `says`.
+fn assert_errors(cases: &[(&str, &str, &str, &str)]) {
+    for &(from, to, key, says) in cases {
+        let (e, text) = error(from, to);
+        assert_eq!(e.key, key, "{to}: {e}");
+        assert!(e.message.contains(says), "{to}: {e}");
+        let changed = to.lines().next().unwrap();
+        assert_eq!(e.line, line_of(&text, changed), "{to}: {e}");
+    }
+}
+
+#[test]
+fn extra_array_elements_are_errors_naming_the_key() {
+    assert_errors(&[
+        (
+            "pose = [-600.0, 600.0, -90.0]",
+            "pose = [-600.0, 600.0, -90.0, \"extra\"]",
+            "robot[0].pose",
+            "invalid length 4, expected an array of length 3",
+        ),
+        (
+            "pose = [0.0, 0.0, 0.0]",
+            "pose = [0.0, 0.0, 0.0, 1.0]",
+            "object[0].pose",
+            "invalid length 4",
+        ),
+        (
+            "size = [600, 400]",
+            "size = [600, 400, 300]",
+            "object[1].size",
+            "invalid length 3, expected an array of length 2",
+        ),
+        (
+            "cof = [0.0, 0.0]",
+            "cof = [0.0, 0.0, \"x\"]",
+            "object[0].cof",
+            "invalid length 3",
+        ),
+        (
+            "path = [[0, 0], [5000, 0]]",
+            "path = [[0, 0], [5000, 0, 7]]",
+            "robot[1].params.path",
+            "invalid length 3",
+        ),
+        (
+            "start = [-3000.0, 2000.0]",
+            "start = [-3000.0, 2000.0, 0.0]",
+            "wall[0].start",
+            "invalid length 3",
+        ),
+    ]);
+}
+
+#[test]
+fn positions_beyond_the_world_range_name_the_key() {
+    use mobot_sim::limits::MAX_COORDINATE;
+    let beyond = MAX_COORDINATE + 1.0;
+    let says = format!("within ±{MAX_COORDINATE} mm of the origin");
+    let robot = format!("pose = [{beyond}, 600.0, -90.0]");
+    let object = format!("pose = [0.0, -{beyond}, 0.0]");
+    let start = format!("start = [-{beyond}, 2000.0]");
+    let end = format!("end = [3000.0, {beyond}]");
+    let path = format!("path = [[0, 0], [{beyond}, 0]]");
+    let reach = format!("reach = [{beyond}, 0.0, 100.0]\nobject = \"couch\"");
+    let follow = format!(
+        "follow = {{ path = [[0.0, 0.0], [0.0, {beyond}]], tolerance_mm = 100.0 }}\nobject = \"couch\""
+    );
+    assert_errors(&[
+        (
+            "pose = [-600.0, 600.0, -90.0]",
+            &robot,
+            "robot[0].pose",
+            &says,
+        ),
+        ("pose = [0.0, 0.0, 0.0]", &object, "object[0].pose", &says),
+        ("start = [-3000.0, 2000.0]", &start, "wall[0].start", &says),
+        ("end = [3000.0, 2000.0]", &end, "wall[0].end", &says),
+        (
+            "path = [[0, 0], [5000, 0]]",
+            &path,
+            "robot[1].params.path",
+            &says,
+        ),
+        (
+            "turned = 1080\nobject = \"couch\"",
+            &reach,
+            "goal.reach",
+            &says,
+        ),
+        (
+            "turned = 1080\nobject = \"couch\"",
+            &follow,
+            "goal.follow",
+            &says,
+        ),
+    ]);
+    // At the edge is inside.
+    let edge = GOOD.replacen(
+        "pose = [2000.0, 0.0, 0.0]",
+        &format!("pose = [{MAX_COORDINATE}, -{MAX_COORDINATE}, 0.0]"),
+        1,
+    );
+    scenario::parse("edge.toml", &edge).unwrap();
+}
+
+#[test]
+fn rates_are_bounded_so_that_every_run_ends() {
+    assert_errors(&[
+        (
+            "control_hz = 100",
+            "control_hz = 1e-300",
+            "world.control_hz",
+            "between 10 and 100000",
+        ),
+        (
+            "control_hz = 100",
+            "control_hz = 0.001",
+            "world.control_hz",
+            "between 10 and 100000",
+        ),
+        (
+            "physics_hz = 1000",
+            "physics_hz = 1e6",
+            "world.physics_hz",
+            "between 10 and 100000",
+        ),
+    ]);
+}
+
+#[test]
+fn a_follow_path_of_identical_points_is_an_error() {
+    assert_errors(&[(
+        "turned = 1080\nobject = \"couch\"",
+        "follow = { path = [[5.0, 5.0], [5.0, 5.0], [5.0, 5.0]], tolerance_mm = 100.0 }\nobject = \"couch\"",
+        "goal.follow",
+        "the path has no length",
+    )]);
+    assert_errors(&[(
+        "path = [[0, 0], [5000, 0]]",
+        "path = [[7, 7], [7, 7]]",
+        "robot[1].params.path",
+        "no length",
+    )]);
+}
+
+#[test]
+fn a_polygon_of_too_many_points_says_why() {
+    let n = 1000;
+    let points: Vec<String> = (0..n)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / n as f64;
+            format!("[{:.3}, {:.3}]", 500.0 * a.cos(), 500.0 * a.sin())
+        })
+        .collect();
+    let to = format!("shape = \"polygon\"\npoints = [{}]", points.join(", "));
+    let (e, _) = error("shape = \"box\"\nsize = [600, 400]", &to);
+    assert_eq!(e.key, "object[1].points", "{e}");
+    assert!(
+        e.message
+            .contains("has 1000 points; a polygon may have at most 256"),
+        "{e}"
+    );
+}
+
+#[test]
+fn more_bodies_than_a_world_holds_is_an_error_naming_the_maximum() {
+    use mobot_sim::limits::MAX_BODIES;
+    let mut text = String::from("name = \"crowd\"\n");
+    for i in 0..=MAX_BODIES {
+        text += &format!(
+            "[[robot]]\nname = \"r{i}\"\nmodel = \"tommy\"\npose = [{}, {}, 0]\n",
+            (i % 32) as f64 * 500.0 - 15500.0,
+            (i / 32) as f64 * 500.0 - 15500.0
+        );
+    }
+    let e = scenario::parse("crowd.toml", &text).unwrap_err();
+    assert_eq!(e.key, format!("robot[{MAX_BODIES}].name"), "{e}");
+    assert_eq!(e.line, line_of(&text, &format!("\"r{MAX_BODIES}\"")), "{e}");
+    assert!(
+        e.message
+            .contains(&format!("a world holds at most {MAX_BODIES}")),
+        "{e}"
+    );
+    // One fewer loads.
+    let fewer = &text[..text
+        .find(&format!("[[robot]]\nname = \"r{MAX_BODIES}\""))
+        .unwrap()];
+    let s = scenario::parse("crowd.toml", fewer).unwrap();
+    mobot_sim::load::load(&s, None).unwrap();
+}
+
+#[test]
+fn a_file_larger_than_the_limit_is_refused_before_parsing() {
+    use mobot_sim::limits::MAX_FILE_BYTES;
+    let mut text = String::from("name = \"big\"\n");
+    let mut i = 0;
+    while text.len() <= MAX_FILE_BYTES {
+        text += &format!("unknown_key_{i} = \"{}\"\n", "x".repeat(100));
+        i += 1;
+    }
+    let says = format!("larger than {MAX_FILE_BYTES} bytes (4 MiB)");
+    let e = scenario::parse("big.toml", &text).unwrap_err();
+    assert!(e.message.contains(&says), "{e}");
+    assert_eq!((e.line, e.key.as_str()), (0, ""), "{e}");
+    let path = std::env::temp_dir().join(format!("mobot-big-{}.toml", std::process::id()));
+    std::fs::write(&path, &text).unwrap();
+    let e = scenario::load(&path).unwrap_err();
+    std::fs::remove_file(&path).unwrap();
+    assert!(e.message.contains(&says), "{e}");
+    // An endless file is refused after reading as much, not read to the end.
+    if std::path::Path::new("/dev/zero").exists() {
+        let e = scenario::read(std::path::Path::new("/dev/zero")).unwrap_err();
+        assert!(e.message.contains(&says), "{e}");
+    }
+}
