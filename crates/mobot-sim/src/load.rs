@@ -1,6 +1,7 @@
 //! Loading a [`Scenario`] into a [`World`]: the public units (mm, degrees) become SI, each robot
 //! gets its bus, and bodies that overlap at the start are an error naming the two.
 
+use crate::limits;
 use crate::robot::{RobotSpec, SimBus};
 use crate::scenario::{Model, Program, Scenario, ScenarioError, ShapeEntry};
 use crate::shapes::Shape;
@@ -76,6 +77,23 @@ pub fn load(scenario: &Scenario, seed: Option<u64>) -> Result<Loaded, ScenarioEr
     let mut world = World::new(config).map_err(|e| at(1, "world".into(), e.to_string()))?;
     // Where each body came from, by body index, for the overlap error.
     let mut origin: Vec<(usize, String)> = Vec::new();
+    // Each body is checked against those before it as it is added: the first in file order to
+    // overlap an earlier one is named.
+    let overlap = |world: &World, id: BodyId, origin: &[(usize, String)]| match limits::overlap(
+        world,
+        id.0,
+        world,
+        id,
+        OVERLAP_TOLERANCE,
+    ) {
+        Ok(None) => Ok(()),
+        Ok(Some((a, depth))) => {
+            let (line, key) = origin.get(id.0).cloned().unwrap_or((1, String::new()));
+            let (na, nb) = (world.name(a).unwrap_or("?"), world.name(id).unwrap_or("?"));
+            Err(at(line, key, overlap_message(na, nb, depth)))
+        }
+        Err(e) => Err(at(1, String::new(), e.to_string())),
+    };
     for (i, o) in scenario.objects.iter().enumerate() {
         let shape = match &o.shape {
             ShapeEntry::Box { size } => Shape::Box {
@@ -92,10 +110,11 @@ pub fn load(scenario: &Scenario, seed: Option<u64>) -> Result<Loaded, ScenarioEr
         spec.floor_friction = o.friction;
         spec.surface_friction = o.surface_friction;
         spec.cof_offset = [mm(o.cof[0]), mm(o.cof[1])];
-        world
+        let id = world
             .add_object(&o.name, &spec, pose(o.pose))
             .map_err(|e| at(o.line, format!("object[{i}]"), e.to_string()))?;
         origin.push((o.line, format!("object[{i}]")));
+        overlap(&world, id, &origin)?;
     }
     for (i, w) in scenario.walls.iter().enumerate() {
         let spec = WallSpec {
@@ -104,10 +123,11 @@ pub fn load(scenario: &Scenario, seed: Option<u64>) -> Result<Loaded, ScenarioEr
             thickness: mm(w.thickness),
             friction: 0.5,
         };
-        world
+        let id = world
             .add_wall(&w.name, &spec)
             .map_err(|e| at(w.line, format!("wall[{i}]"), e.to_string()))?;
         origin.push((w.line, format!("wall[{i}]")));
+        overlap(&world, id, &origin)?;
     }
     let mut robots = Vec::new();
     for (i, r) in scenario.robots.iter().enumerate() {
@@ -115,6 +135,7 @@ pub fn load(scenario: &Scenario, seed: Option<u64>) -> Result<Loaded, ScenarioEr
             .add_robot(&r.name, &preset(r.model), pose(r.pose))
             .map_err(|e| at(r.line, format!("robot[{i}]"), e.to_string()))?;
         origin.push((r.line, format!("robot[{i}]")));
+        overlap(&world, body, &origin)?;
         robots.push(LoadedRobot {
             name: r.name.clone(),
             model: r.model,
@@ -127,24 +148,17 @@ pub fn load(scenario: &Scenario, seed: Option<u64>) -> Result<Loaded, ScenarioEr
             bus,
         });
     }
-    if let Some((a, b, depth)) = world.overlaps(OVERLAP_TOLERANCE).into_iter().next() {
-        let (na, nb) = (
-            world.name(a).unwrap_or("?").to_string(),
-            world.name(b).unwrap_or("?").to_string(),
-        );
-        let (line, key) = origin.get(b.0).cloned().unwrap_or((1, String::new()));
-        return Err(at(
-            line,
-            key,
-            format!(
-                "`{nb}` overlaps `{na}` by {:.1} mm at the start",
-                depth * 1000.0
-            ),
-        ));
-    }
     Ok(Loaded {
         world,
         robots,
         control_hz: scenario.world.control_hz,
     })
+}
+
+/// "`b` overlaps `a` by … mm at the start" (`depth` in metres).
+pub fn overlap_message(a: &str, b: &str, depth: f64) -> String {
+    format!(
+        "`{b}` overlaps `{a}` by {:.1} mm at the start",
+        depth * 1000.0
+    )
 }

@@ -57,23 +57,10 @@ pub struct Runner {
 
 impl Runner {
     /// A runner over `world` ticking the cores at `control_hz`, which must divide the physics
-    /// rate.
+    /// rate (both within [`crate::limits::rates`]).
     pub fn new(world: World, control_hz: f64) -> Result<Self, SimError> {
-        let ratio = world.config().physics_hz / control_hz;
-        if !(control_hz.is_finite()
-            && control_hz > 0.0
-            && ratio >= 1.0
-            && (ratio - ratio.round()).abs() < 1e-9)
-        {
-            return Err(SimError::InvalidArgument {
-                what: "control_hz",
-                reason: format!(
-                    "must divide the physics rate ({} Hz), got {control_hz}",
-                    world.config().physics_hz
-                ),
-            });
-        }
-        let steps_per_tick = ratio.round() as u64;
+        let steps_per_tick = crate::limits::rates(world.config().physics_hz, control_hz)
+            .map_err(|(what, reason)| SimError::InvalidArgument { what, reason })?;
         // The cores read the bumpers at each tick: sample them on the step before it.
         let mut world = world;
         world.sample_bumpers_every(steps_per_tick);
@@ -146,6 +133,9 @@ impl Runner {
         }
         self.world.step_n(self.steps_per_tick)?;
         self.ticks += 1;
+        // A body beyond the valid range ends the run instead of going on with physics that
+        // no longer holds (a motion there might never end).
+        crate::limits::check_world(&self.world)?;
         self.observe()
     }
 
