@@ -199,6 +199,10 @@ pub(crate) fn finish(
 pub(crate) fn run_inline(py: Python<'_>, h: &Handle, req: CircuitReq) -> PyResult<Py<PyAny>> {
     let core = h.core.bind(py).borrow();
     let w: &WorldCore = &core;
+    w.advancing(|| advance(py, h, w, req))
+}
+
+fn advance(py: Python<'_>, h: &Handle, w: &WorldCore, req: CircuitReq) -> PyResult<Py<PyAny>> {
     let mut fut = start(w, &req);
     loop {
         if let Poll::Ready(out) = poll(&mut fut) {

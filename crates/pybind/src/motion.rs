@@ -251,6 +251,10 @@ pub(crate) fn finish<'py>(
 pub(crate) fn run_inline(py: Python<'_>, h: &Handle, req: MotionReq) -> PyResult<Py<PyAny>> {
     let core = h.core.bind(py).borrow();
     let w: &WorldCore = &core;
+    w.advancing(|| advance(py, h, w, req))
+}
+
+fn advance(py: Python<'_>, h: &Handle, w: &WorldCore, req: MotionReq) -> PyResult<Py<PyAny>> {
     let robot = req.robot;
     let tolerate = req.tolerate;
     let run = match start(w, &req) {

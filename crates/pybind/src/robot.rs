@@ -27,7 +27,7 @@ impl Robot {
     /// outside a run the world advances until the motion ends.
     fn motion(&self, py: Python<'_>, req: MotionReq) -> PyResult<Py<PyAny>> {
         if self.h.on_owner() {
-            let busy = self.h.core.bind(py).borrow().sched.borrow().is_some();
+            let busy = self.h.core.bind(py).borrow().busy();
             if busy {
                 return Err(mobot_error(
                     py,
@@ -415,7 +415,7 @@ impl Robot {
         }
         if self.h.on_owner() {
             let core = self.h.core.bind(py).borrow();
-            if core.sched.borrow().is_some() {
+            if core.busy() {
                 return Err(mobot_error(
                     py,
                     "sleep() cannot be called inside a predicate",
@@ -481,7 +481,7 @@ impl Robot {
         };
         crate::circuits::check(py, &req)?;
         if self.h.on_owner() {
-            let busy = self.h.core.bind(py).borrow().sched.borrow().is_some();
+            let busy = self.h.core.bind(py).borrow().busy();
             if busy {
                 return Err(mobot_error(
                     py,

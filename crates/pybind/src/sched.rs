@@ -166,7 +166,7 @@ fn add_task(
     Ok(())
 }
 
-/// `r.spawn(fn)`: a new task now if a run is in progress, else one for the next run.
+/// `r.spawn(fn)`: a new task of a run in progress (outside a run there is no task to add to).
 pub(crate) fn spawn(
     py: Python<'_>,
     w: &WorldCore,
@@ -177,8 +177,11 @@ pub(crate) fn spawn(
     if w.sched.borrow().is_some() {
         add_task(py, w, h, robot, Kind::Spawned, f)
     } else {
-        w.sim.borrow_mut().pending.push((robot, f));
-        Ok(())
+        Err(crate::errors::mobot_error(
+            py,
+            "spawn() adds a task to a run: call it from a program (or pass the function to \
+             w.run as a program)",
+        ))
     }
 }
 
@@ -558,16 +561,10 @@ pub(crate) fn run(
         }
     };
     *w.sched.borrow_mut() = Some(Sched { tasks: Vec::new() });
-    let pending = std::mem::take(&mut w.sim.borrow_mut().pending);
     let mut traj = Trajectories::new(&w.sim.borrow());
     let mut outcome = Ok("finished");
     for (r, f) in programs {
         if let Err(e) = add_task(py, w, h, r, Kind::Program, f) {
-            outcome = Err(e);
-        }
-    }
-    for (r, f) in pending {
-        if let Err(e) = add_task(py, w, h, r, Kind::Spawned, f) {
             outcome = Err(e);
         }
     }

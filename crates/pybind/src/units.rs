@@ -39,14 +39,41 @@ pub(crate) fn check_positive(py: Python<'_>, name: &str, value: f64) -> PyResult
     }
 }
 
-/// A checked pose from x mm, y mm, heading degrees.
+/// A pose from x mm, y mm, heading degrees, checked as a scenario file's (the world's range,
+/// `mobot_sim::limits`).
 pub(crate) fn pose_from(py: Python<'_>, x: f64, y: f64, heading: f64) -> PyResult<Pose> {
-    check_finite(py, "x", x)?;
-    check_finite(py, "y", y)?;
-    check_finite(py, "heading", heading)?;
+    use mobot_sim::limits;
+    limits::coordinate(x).map_err(|m| invalid(py, "x", m))?;
+    limits::coordinate(y).map_err(|m| invalid(py, "y", m))?;
+    limits::heading(heading).map_err(|m| invalid(py, "heading", m))?;
     Ok(Pose {
         x: mm(x),
         y: mm(y),
         theta: deg(heading),
     })
+}
+
+/// A `seed=` argument: an int from 0 to 2**64 - 1. A negative or too large int is
+/// `InvalidArgument` naming `seed` (not a bare `OverflowError`); what is not an int, `TypeError`.
+#[derive(Clone, Copy)]
+pub(crate) struct Seed(pub(crate) u64);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Seed {
+    type Error = PyErr;
+
+    fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        if !obj.is_instance_of::<pyo3::types::PyInt>() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "seed must be an int, got {}",
+                obj.get_type().name()?
+            )));
+        }
+        obj.extract::<u64>().map(Seed).map_err(|_| {
+            invalid(
+                obj.py(),
+                "seed",
+                format!("must be an integer from 0 to 2**64 - 1, got {}", &*obj),
+            )
+        })
+    }
 }

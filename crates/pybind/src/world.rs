@@ -23,7 +23,9 @@ use crate::object::Object;
 use crate::robot::Robot;
 use crate::scenario::Origin;
 use crate::sched::{self, Plan, Sched};
-use crate::units::{check_finite, mm, pose_from};
+use crate::units::{Seed, check_finite, mm, pose_from};
+use mobot_sim::limits;
+use mobot_sim::load::{OVERLAP_TOLERANCE, overlap_message};
 
 /// One robot, as the world keeps it.
 pub(crate) struct RobotRec {
@@ -52,8 +54,6 @@ pub(crate) struct Sim {
     pub(crate) robots: Vec<RobotRec>,
     pub(crate) objects: Vec<ObjRec>,
     pub(crate) floor_friction: f64,
-    /// `r.spawn(fn)` outside a run: started with the next run.
-    pub(crate) pending: Vec<(usize, Py<PyAny>)>,
     /// The scenario the world came from, if it did.
     pub(crate) origin: Option<Origin>,
 }
@@ -134,6 +134,30 @@ impl Sim {
 pub struct WorldCore {
     pub(crate) sim: RefCell<Sim>,
     pub(crate) sched: RefCell<Option<Sched>>,
+    /// A motion or circuit called outside a run is advancing the world (its predicate may be
+    /// running now).
+    pub(crate) inline: std::cell::Cell<bool>,
+}
+
+impl WorldCore {
+    /// Whether the world is advancing already: in a run, or in a motion outside one. A motion,
+    /// sleep or step started now (from a predicate, a handler or `until`) is refused.
+    pub(crate) fn busy(&self) -> bool {
+        self.sched.borrow().is_some() || self.inline.get()
+    }
+
+    /// Runs `f` (a motion or circuit outside a run) with the world marked busy.
+    pub(crate) fn advancing<R>(&self, f: impl FnOnce() -> R) -> R {
+        struct Reset<'a>(&'a std::cell::Cell<bool>);
+        impl Drop for Reset<'_> {
+            fn drop(&mut self) {
+                self.0.set(false);
+            }
+        }
+        self.inline.set(true);
+        let _reset = Reset(&self.inline);
+        f()
+    }
 }
 
 /// A shareable handle on a world: usable from the world's thread directly and from its programs'
@@ -221,6 +245,42 @@ fn model_spec(py: Python<'_>, model: &str) -> PyResult<mobot_sim::RobotSpec> {
     Ok(mobot_sim::load::preset(m))
 }
 
+/// Refuses a body that would overlap one of `world`'s at the start, as the scenario loader does
+/// (`mobot_sim::limits::overlap`): `add` builds it alone in a scratch world first, so a refused
+/// body is never added. The error names `argument` (where the body goes).
+fn admit(
+    py: Python<'_>,
+    world: &mobot_sim::World,
+    name: &str,
+    argument: &str,
+    add: impl FnOnce(&mut mobot_sim::World) -> Result<BodyId, mobot_sim::SimError>,
+) -> PyResult<()> {
+    let count = world.body_ids().count() + 1;
+    limits::body_count(count).map_err(|m| mobot_error(py, m))?;
+    let mut probe = mobot_sim::World::new(WorldConfig::default()).map_err(|e| sim_error(py, e))?;
+    // The world's own checks of the body (its name, its spec) come from the real add.
+    if world.find(name).is_ok() {
+        return Ok(());
+    }
+    let Ok(id) = add(&mut probe) else {
+        return Ok(());
+    };
+    let found = limits::overlap(world, count - 1, &probe, id, OVERLAP_TOLERANCE)
+        .map_err(|e| sim_error(py, e))?;
+    match found {
+        None => Ok(()),
+        Some((other, depth)) => Err(invalid(
+            py,
+            argument,
+            overlap_message(
+                world.name(other).unwrap_or("?"),
+                probe.name(id).unwrap_or("?"),
+                depth,
+            ),
+        )),
+    }
+}
+
 impl World {
     fn from_scenario(
         py: Python<'_>,
@@ -240,7 +300,6 @@ impl World {
             robots: Vec::new(),
             objects: Vec::new(),
             floor_friction: scenario.world.floor_friction,
-            pending: Vec::new(),
             origin: None,
         };
         for (i, name) in names.into_iter().enumerate() {
@@ -272,6 +331,7 @@ impl World {
             WorldCore {
                 sim: RefCell::new(sim),
                 sched: RefCell::new(None),
+                inline: std::cell::Cell::new(false),
             },
         )?;
         Ok(World {
@@ -371,7 +431,7 @@ impl World {
             ));
         };
         // Re-simulable only from the file as loaded, with nothing of Python's in the run.
-        let replayable = origin.pristine(&sim.runner) && sim.pending.is_empty() && until.is_none();
+        let replayable = origin.pristine(&sim.runner) && until.is_none();
         let started = origin.start_programs(&mut sim.runner);
         let goal = match (&until, &started) {
             (None, Ok(())) => origin.goal(&sim.runner).map_err(|e| sim_error(py, e)),
@@ -414,38 +474,23 @@ impl World {
 impl World {
     /// An empty floor.
     #[new]
-    #[pyo3(signature = (*, seed = 0, physics_hz = 1000.0, control_hz = 100.0, floor_friction = 0.5))]
+    #[pyo3(
+        signature = (*, seed = Seed(0), physics_hz = 1000.0, control_hz = 100.0, floor_friction = 0.5),
+        text_signature = "(*, seed=0, physics_hz=1000.0, control_hz=100.0, floor_friction=0.5)"
+    )]
     fn new(
         py: Python<'_>,
-        seed: u64,
+        seed: Seed,
         physics_hz: f64,
         control_hz: f64,
         floor_friction: f64,
     ) -> PyResult<World> {
-        check_finite(py, "physics_hz", physics_hz)?;
-        check_finite(py, "control_hz", control_hz)?;
-        if physics_hz <= 0.0 {
-            return Err(invalid(
-                py,
-                "physics_hz",
-                format!("must be positive, got {physics_hz}"),
-            ));
-        }
-        if control_hz <= 0.0 {
-            return Err(invalid(
-                py,
-                "control_hz",
-                format!("must be positive, got {control_hz}"),
-            ));
-        }
-        check_finite(py, "floor_friction", floor_friction)?;
-        if floor_friction < 0.0 {
-            return Err(invalid(
-                py,
-                "floor_friction",
-                format!("must be zero or more, got {floor_friction}"),
-            ));
-        }
+        // The scenario loader's checks (mobot_sim::limits), naming the argument.
+        let seed = seed.0;
+        limits::rates(physics_hz, control_hz).map_err(|(what, m)| invalid(py, what, m))?;
+        limits::FRICTION
+            .check(floor_friction)
+            .map_err(|m| invalid(py, "floor_friction", m))?;
         let config = WorldConfig {
             physics_hz,
             seed,
@@ -460,7 +505,6 @@ impl World {
                 robots: Vec::new(),
                 objects: Vec::new(),
                 floor_friction,
-                pending: Vec::new(),
                 origin: None,
             },
         )
@@ -471,7 +515,8 @@ impl World {
     /// with programs runs those instead.
     #[staticmethod]
     #[pyo3(signature = (path, seed = None))]
-    fn load(py: Python<'_>, path: PathBuf, seed: Option<u64>) -> PyResult<World> {
+    fn load(py: Python<'_>, path: PathBuf, seed: Option<Seed>) -> PyResult<World> {
+        let seed = seed.map(|s| s.0);
         let source = mobot_sim::session::Source::file(&path)
             .map_err(|e| invalid(py, "path", e.to_string()))?;
         World::from_scenario(py, source, seed, "path")
@@ -481,7 +526,8 @@ impl World {
     /// `run()` without programs runs its own programs to its goal, as `mobot run` does.
     #[staticmethod]
     #[pyo3(signature = (name, seed = None))]
-    fn scenario(py: Python<'_>, name: &str, seed: Option<u64>) -> PyResult<World> {
+    fn scenario(py: Python<'_>, name: &str, seed: Option<Seed>) -> PyResult<World> {
+        let seed = seed.map(|s| s.0);
         let b = mobot_sim::builtin::builtin(name).ok_or_else(|| {
             invalid(
                 py,
@@ -519,6 +565,9 @@ impl World {
                 return Err(mobot_error(py, "robots cannot be added during a run"));
             }
             let mut sim = w.sim.borrow_mut();
+            admit(py, sim.runner.world(), &n, "x", |probe| {
+                probe.add_robot(&n, &spec, pose).map(|(id, _)| id)
+            })?;
             let id = sim
                 .runner
                 .add_robot(&n, &spec, pose)
@@ -560,16 +609,22 @@ impl World {
             }
             Ok(())
         };
+        // The scenario loader's checks (mobot_sim::limits), naming the argument.
         let shape = match shape {
             "box" => {
                 let w = width.ok_or_else(|| invalid(py, "width", "a box needs width= (mm)"))?;
                 let d = depth.ok_or_else(|| invalid(py, "depth", "a box needs depth= (mm)"))?;
-                for (n, v) in [("width", w), ("depth", d)] {
-                    check_finite(py, n, v)?;
-                    if v <= 0.0 {
-                        return Err(invalid(py, n, format!("must be positive, got {v}")));
-                    }
-                }
+                let [w, d] = limits::box_size([w, d]).map_err(|m| {
+                    invalid(
+                        py,
+                        if limits::SIZE.check(w).is_ok() {
+                            "depth"
+                        } else {
+                            "width"
+                        },
+                        m,
+                    )
+                })?;
                 Shape::Box {
                     width: mm(w),
                     depth: mm(d),
@@ -587,12 +642,10 @@ impl World {
                 let pts = points
                     .as_ref()
                     .ok_or_else(|| invalid(py, "points", "a polygon needs points=[(x, y), ...]"))?;
-                for &(px, py_) in pts {
-                    check_finite(py, "points", px)?;
-                    check_finite(py, "points", py_)?;
-                }
+                let pts: Vec<[f64; 2]> = pts.iter().map(|&(a, b)| [a, b]).collect();
+                limits::polygon(&pts).map_err(|m| invalid(py, "points", m))?;
                 Shape::Polygon {
-                    points: pts.iter().map(|&(a, b)| [mm(a), mm(b)]).collect(),
+                    points: pts.iter().map(|p| [mm(p[0]), mm(p[1])]).collect(),
                 }
             }
             other => {
@@ -608,16 +661,18 @@ impl World {
         if points.is_some() && !matches!(shape, Shape::Polygon { .. }) {
             return Err(invalid(py, "points", "only a polygon takes points="));
         }
-        check_finite(py, "mass", mass)?;
-        if mass <= 0.0 {
-            return Err(invalid(py, "mass", format!("must be positive, got {mass}")));
-        }
-        check_finite(py, "surface_friction", surface_friction)?;
+        let mass = limits::MASS
+            .check(mass)
+            .map_err(|m| invalid(py, "mass", m))?;
+        let surface_friction = limits::FRICTION
+            .check(surface_friction)
+            .map_err(|m| invalid(py, "surface_friction", m))?;
         let cof = cof.unwrap_or((0.0, 0.0));
-        check_finite(py, "cof", cof.0)?;
-        check_finite(py, "cof", cof.1)?;
+        limits::offset([cof.0, cof.1]).map_err(|m| invalid(py, "cof", m))?;
         if let Some(f) = friction {
-            check_finite(py, "friction", f)?;
+            limits::FRICTION
+                .check(f)
+                .map_err(|m| invalid(py, "friction", m))?;
         }
         let pose = pose_from(py, x, y, heading)?;
         let n = name.clone();
@@ -627,6 +682,9 @@ impl World {
             spec.floor_friction = friction.unwrap_or(sim.floor_friction);
             spec.surface_friction = surface_friction;
             spec.cof_offset = [mm(cof.0), mm(cof.1)];
+            admit(py, sim.runner.world(), &n, "x", |probe| {
+                probe.add_object(&n, &spec, pose)
+            })?;
             let body = sim
                 .runner
                 .world_mut()
@@ -663,23 +721,23 @@ impl World {
         end: (f64, f64),
         thickness: f64,
     ) -> PyResult<()> {
-        for (n, v) in [
-            ("start", start.0),
-            ("start", start.1),
-            ("end", end.0),
-            ("end", end.1),
-            ("thickness", thickness),
-        ] {
-            check_finite(py, n, v)?;
-        }
+        let start = limits::position([start.0, start.1]).map_err(|m| invalid(py, "start", m))?;
+        let end = limits::position([end.0, end.1]).map_err(|m| invalid(py, "end", m))?;
+        limits::wall_ends(start, end).map_err(|m| invalid(py, "end", m))?;
+        let thickness = limits::SIZE
+            .check(thickness)
+            .map_err(|m| invalid(py, "thickness", m))?;
         self.h.exec(py, move |py, w| {
             let spec = WallSpec {
-                start: [mm(start.0), mm(start.1)],
-                end: [mm(end.0), mm(end.1)],
+                start: [mm(start[0]), mm(start[1])],
+                end: [mm(end[0]), mm(end[1])],
                 thickness: mm(thickness),
                 friction: 0.5,
             };
             let mut sim = w.sim.borrow_mut();
+            admit(py, sim.runner.world(), &name, "start", |probe| {
+                probe.add_wall(&name, &spec)
+            })?;
             sim.runner
                 .world_mut()
                 .add_wall(&name, &spec)
@@ -786,8 +844,11 @@ impl World {
             ));
         }
         let core = self.h.core.bind(py).borrow();
-        if core.sched.borrow().is_some() {
-            return Err(mobot_error(py, "step() cannot be called during a run"));
+        if core.busy() {
+            return Err(mobot_error(
+                py,
+                "step() cannot be called during a run or a motion",
+            ));
         }
         for _ in 0..n {
             core.sim.borrow_mut().tick(py)?;
@@ -827,6 +888,12 @@ impl World {
             return Err(mobot_error(
                 py,
                 "run() is for the world's own thread (a program can use spawn())",
+            ));
+        }
+        if world.h.core.bind(py).borrow().busy() {
+            return Err(mobot_error(
+                py,
+                "run() cannot start inside a predicate, a handler or another run",
             ));
         }
         if let Some(u) = &until {

@@ -191,3 +191,113 @@ def test_a_bad_compliance_level_is_an_error_naming_it() -> None:
         with pytest.raises(ValueError, match="compliant"):
             r.rotate(compliant=bad)
     assert r.pose == pytest.approx((0.0, 0.0, 0.0))
+
+
+# Parity with scenario files: the very checks of mobot_sim::limits, naming the argument.
+
+
+def invalid(argument: str, *, match: str = ""):
+    """`pytest.raises` for an InvalidArgument (a ValueError) naming `argument`."""
+
+    class Check:
+        def __enter__(self):
+            self.ctx = pytest.raises(mobot.InvalidArgument, match=match or None)
+            self.info = self.ctx.__enter__()
+            return self.info
+
+        def __exit__(self, *exc):
+            handled = self.ctx.__exit__(*exc)
+            assert isinstance(self.info.value, ValueError)
+            assert self.info.value.argument == argument, self.info.value
+            assert f"`{argument}`" in str(self.info.value)
+            return handled
+
+    return Check()
+
+
+def test_positions_beyond_the_world_range_are_refused_as_in_a_file() -> None:
+    w = mobot.World()
+    with invalid("x", match="valid range"):
+        w.add_robot("far", x=1e9)
+    with invalid("y", match="valid range"):
+        w.add_object("crate", width=100, depth=100, y=-20_000)
+    with invalid("start", match="valid range"):
+        w.add_wall("wall", start=(-17_000, 0), end=(0, 0))
+    with invalid("heading"):
+        w.add_robot("spun", heading=1e30)
+    assert w.robots == [] and w.objects == []
+
+
+def test_overlapping_bodies_are_refused_as_in_a_file() -> None:
+    w = mobot.World()
+    w.add_object("crate", width=600, depth=600)
+    with invalid("x", match="`lily` overlaps `crate`"):
+        w.add_robot("lily", model="lily", x=100)
+    with invalid("x", match="`box` overlaps `crate`"):
+        w.add_object("box", width=600, depth=600, x=300)
+    with invalid("start", match="overlaps `crate`"):
+        w.add_wall("wall", start=(-1000, 0), end=(1000, 0))
+    assert [o.name for o in w.objects] == ["crate"] and w.robots == []
+    w.add_robot("lily", model="lily", x=1000)  # clear of it: fine, and the name is free
+
+
+def test_masses_sizes_and_friction_are_bounded_as_in_a_file() -> None:
+    w = mobot.World()
+    with invalid("mass", match="between 0.001 and 10000"):
+        w.add_object("heavy", width=100, depth=100, mass=1e308)
+    with invalid("width", match="between 1 and 100000"):
+        w.add_object("thin", width=0.1, depth=100)
+    with invalid("friction", match="between 0 and 5"):
+        w.add_object("sticky", width=100, depth=100, friction=9)
+    with invalid("points", match="at most 256"):
+        w.add_object("round", shape="polygon", points=[(math.cos(a / 100), math.sin(a / 100)) for a in range(1000)])
+    with invalid("thickness"):
+        w.add_wall("wall", start=(0, 0), end=(1000, 0), thickness=1e9)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "argument"),
+    [
+        ({"physics_hz": 1e6}, "physics_hz"),
+        ({"control_hz": 1e-300}, "control_hz"),
+        ({"control_hz": 0.001}, "control_hz"),
+        ({"control_hz": 300}, "control_hz"),
+        ({"floor_friction": 1e30}, "floor_friction"),
+    ],
+)
+def test_world_rates_are_bounded_as_in_a_file(kwargs: dict, argument: str) -> None:
+    with invalid(argument):
+        mobot.World(**kwargs)
+
+
+@pytest.mark.parametrize("seed", [-1, 2**64])
+def test_a_seed_out_of_range_names_seed(seed: int) -> None:
+    with invalid("seed", match="0 to 2"):
+        mobot.World(seed=seed)
+    with invalid("seed"):
+        mobot.World.scenario("align", seed=seed)
+    with pytest.raises(TypeError, match="seed"):
+        mobot.World(seed="1")  # type: ignore[arg-type]
+
+
+def test_a_motion_inside_an_inline_motions_predicate_is_refused() -> None:
+    w, r = world()
+    seen = []
+
+    def until(status):
+        try:
+            r.rotate(by=10)
+        except mobot.MobotError as e:
+            seen.append(e)
+        return True
+
+    assert r.translate(by=100, until=until) is True
+    assert len(seen) == 1 and "inside a predicate" in str(seen[0])
+    assert w.time < 0.1  # the nested motion did not advance the world
+
+
+def test_spawn_outside_a_run_is_an_error() -> None:
+    w, r = world()
+    with pytest.raises(mobot.MobotError, match="spawn"):
+        r.spawn(lambda robot: None)
+    assert w.run({"lily": lambda robot: None}).reason == "finished"
