@@ -33,7 +33,7 @@ def pool() -> Iterator[cf.Executor]:
 
 
 @pytest.fixture(scope="module")
-def dask() -> Iterator[cf.Executor]:
+def dask_client() -> Iterator[Client]:
     """A real Dask distributed cluster: 2 worker processes on the loopback, started once."""
     with LocalCluster(
         n_workers=2,
@@ -43,7 +43,12 @@ def dask() -> Iterator[cf.Executor]:
         dashboard_address=None,
         silence_logs=logging.ERROR,
     ) as cluster, Client(cluster) as client:
-        yield client.get_executor()
+        yield client
+
+
+@pytest.fixture(scope="module")
+def dask(dask_client: Client) -> cf.Executor:
+    return dask_client.get_executor()
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +93,21 @@ def test_a_process_pool_gives_the_same_results(here: list[Any], pool: cf.Executo
 
 def test_a_dask_cluster_gives_the_same_results(here: list[Any], dask: cf.Executor) -> None:
     assert mobot.sweep(sweep_align.align_sample, sweep_align.configs(7, N_SAMPLES), dask) == here
+
+
+def test_a_dask_client_itself_gives_the_same_results(here: list[Any], dask_client: Client) -> None:
+    # Client.submit returns Dask's own futures; sweep takes the client's executor for it.
+    configs = sweep_align.configs(7, N_SAMPLES)
+    assert mobot.sweep(sweep_align.align_sample, configs, dask_client) == here
+
+
+def test_what_is_not_an_executor_is_a_type_error_saying_what_to_pass() -> None:
+    class NotAnExecutor:
+        def submit(self, fn: Any, *args: Any) -> None:
+            raise AssertionError("must not be called")
+
+    with pytest.raises(TypeError, match=r"client\.get_executor\(\)"):
+        mobot.sweep(square_unless_three, range(2), NotAnExecutor())  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("where", ["here", "pool", "dask"])

@@ -10,12 +10,18 @@ from __future__ import annotations
 import concurrent.futures as cf
 import pickle
 import sys
-from typing import Any, Callable, Iterable, Sequence, TypeVar
+from typing import Any, Callable, Iterable, Protocol, Sequence, TypeVar
 
 from ._errors import MobotError
 from ._mobot import _derive_seed
 
 __all__ = ["SampleError", "sample_seeds", "sweep"]
+
+class _HasExecutor(Protocol):
+    """A Dask ``Client``'s shape: it makes a ``concurrent.futures.Executor``."""
+
+    def get_executor(self) -> cf.Executor: ...
+
 
 C = TypeVar("C")
 R = TypeVar("R")
@@ -46,14 +52,15 @@ def sample_seeds(seed: int, n: int) -> list[int]:
 def sweep(
     fn: Callable[[C], R],
     configs: Iterable[C],
-    executor: cf.Executor | None = None,
+    executor: cf.Executor | _HasExecutor | None = None,
 ) -> list[R]:
     """Runs ``fn(config)`` once per config, each as one task of `executor`, and returns the
     results in the order of `configs`.
 
     `executor` is any ``concurrent.futures.Executor``: ``None`` runs the samples here, in
     order; a ``ProcessPoolExecutor`` runs them on local processes; a Dask cluster's
-    ``client.get_executor()`` runs them on its workers. The samples must be deterministic
+    ``client.get_executor()`` (or the ``Client`` itself) runs them on its workers; anything
+    else is a ``TypeError``. The samples must be deterministic
     (the config carries the seed, e.g. ``sample_seeds(run_seed, n)[i]``), so every executor
     gives the same results.
 
@@ -63,6 +70,7 @@ def sweep(
     module-level function (not a lambda or a nested function), and a ``TypeError`` says so.
     """
     items: Sequence[C] = list(configs)
+    executor = _as_executor(executor)
     if executor is None:
         results: list[R] = []
         for i, config in enumerate(items):
@@ -96,6 +104,24 @@ def sweep(
         if error is not None:
             raise SampleError(i, items[i], error) from error
     return [f.result() for f in futures]
+
+
+def _as_executor(executor: Any) -> cf.Executor | None:
+    """`executor` as a ``concurrent.futures.Executor``: a Dask ``Client`` (whose ``submit``
+    returns Dask's own futures) becomes its ``client.get_executor()``; anything else that is not
+    an Executor is a ``TypeError`` saying what to pass."""
+    if executor is None or isinstance(executor, cf.Executor):
+        return executor
+    get_executor = getattr(executor, "get_executor", None)
+    if callable(get_executor):
+        converted = get_executor()
+        if isinstance(converted, cf.Executor):
+            return converted
+    raise TypeError(
+        f"mobot.sweep: executor must be a concurrent.futures.Executor, got "
+        f"{type(executor).__name__}; for a Dask cluster pass client.get_executor() (or the "
+        "Client itself)"
+    )
 
 
 def _submit_options(executor: cf.Executor) -> dict[str, Any]:
