@@ -45,8 +45,8 @@
 //! length; chunk CRCs checked; a bad opcode, length or chunk size is corruption naming the byte);
 //! [`read`] / [`read_bytes`] collect it; [`compare`] compares two streams one log time at a time,
 //! whatever the order within one, and [`first_divergence`] two recordings in memory, naming the
-//! first message at which they differ (topic, time, field, both values); [`render`] draws a
-//! recording as SVG, or PNG with the crate's `png` feature.
+//! first message at which they differ (topic, time, field, both values); [`render_file`] draws a
+//! recording as SVG, or PNG with the crate's `png` feature, as a stream too.
 //!
 //! # Cost
 //!
@@ -59,6 +59,8 @@
 //! scene's text is made once: through serde's generic path recording cost six times as much.
 
 mod compare;
+mod decimate;
+mod draw;
 mod frame;
 mod json;
 mod reader;
@@ -73,7 +75,10 @@ use std::path::Path;
 pub use compare::{Compared, Divergence, OutOfOrder, Side, compare, first_divergence};
 pub use frame::MAX_RECORD_BYTES;
 pub use reader::{FORMAT, MessageStream, RecordedMessage, Recording, Truncation, read, read_bytes};
-pub use render::{RenderOptions, render, render_svg, render_with};
+pub use render::{
+    MAX_EVENTS, MAX_SAMPLES, RenderOptions, render, render_file, render_stream, render_svg,
+    render_with,
+};
 pub use writer::{RecordOptions, RecordStats, Recorder};
 
 use crate::error::SimError;

@@ -1,18 +1,33 @@
-//! A picture of a recording, readable without Foxglove: the object's outline at intervals
+//! A picture of a recording, readable without Foxglove: the objects' outlines at intervals
 //! lettered (a), (b), ... as in Figure 11, the robots' tracks, the events marked, a legend and a
-//! scale bar. Optionally in an object's own frame, as Figure 6b draws the robots' motions.
+//! scale bar ([`draw`](super::draw)). Optionally in an object's own frame, as Figure 6b draws the
+//! robots' motions.
+//!
+//! The recording is read as a stream ([`render_file`], [`render_stream`]) and what is kept of it
+//! is bounded whatever its length: the first `/scene` (who is what), the poses of the bodies it
+//! names at up to [`MAX_SAMPLES`] `/tf` samples, and up to [`MAX_EVENTS`] marked events, each
+//! decimated evenly over the whole run when there are more (every other one dropped, and the
+//! stride doubled, each time the cap is reached; the last sample is always kept). The legend's
+//! event counts are of every event. A recording with fewer `/tf` samples than the cap (at the
+//! default 10 Hz, runs up to about 400 s) is drawn from all of them.
 //!
 //! SVG, written by hand; `.png` too with the crate's `png` feature (the same SVG rasterised by
 //! resvg, pure Rust). Other extensions are refused with an error naming the file.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 use serde_json::Value;
 
-use super::scene::ROBOT_COLOURS;
-use super::{RecordError, Recording, io_error};
+use super::decimate::Decimated;
+use super::draw::{self, Body, Event, P, Picture, Scene, marker};
+use super::{MessageStream, RecordError, RecordedMessage, Recording, io_error};
+
+/// The most `/tf` samples a picture keeps (decimated evenly beyond).
+pub const MAX_SAMPLES: usize = 4096;
+
+/// The most marked events a picture places (decimated evenly beyond; all are counted).
+pub const MAX_EVENTS: usize = 4096;
 
 /// How to draw.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,47 +50,99 @@ impl Default for RenderOptions {
     }
 }
 
-/// Draws `rec` into `out` (`.svg`) with the default options.
+/// Draws `rec` into `out` (`.svg` or `.png`) with the default options.
 pub fn render(rec: &Recording, out: &Path) -> Result<(), RecordError> {
     render_with(rec, out, &RenderOptions::default())
 }
 
-/// Draws `rec` into `out` (`.svg`).
+/// Draws `rec` into `out` (`.svg` or `.png`).
 pub fn render_with(
     rec: &Recording,
     out: &Path,
     options: &RenderOptions,
 ) -> Result<(), RecordError> {
-    let file = out.display().to_string();
+    let png = picture_kind(out)?;
+    let svg = render_svg(rec, options).map_err(|reason| RecordError::Corrupt {
+        file: out.display().to_string(),
+        reason,
+    })?;
+    write_picture(out, svg, png)
+}
+
+/// Reads the recording at `recording` as a stream and draws it into `out` (`.svg` or `.png`).
+pub fn render_file(
+    recording: &Path,
+    out: &Path,
+    options: &RenderOptions,
+) -> Result<(), RecordError> {
+    picture_kind(out)?;
+    render_stream(MessageStream::open(recording)?, out, options)
+}
+
+/// Draws the recording read from `stream` into `out` (`.svg` or `.png`), holding a bounded part
+/// of it; a damaged recording is the stream's error.
+pub fn render_stream(
+    mut stream: MessageStream<'_>,
+    out: &Path,
+    options: &RenderOptions,
+) -> Result<(), RecordError> {
+    let png = picture_kind(out)?;
+    let mut c = Collector::new(options);
+    while let Some(m) = stream.next_message()? {
+        c.take(&m);
+    }
+    let truncated = stream.truncated().map(|t| t.reason.clone());
+    let svg = c
+        .finish(stream.meta(), truncated, options)
+        .and_then(|pic| draw::svg(&pic, options))
+        .map_err(|reason| RecordError::Corrupt {
+            file: out.display().to_string(),
+            reason,
+        })?;
+    write_picture(out, svg, png)
+}
+
+/// The SVG text of a picture of `rec`; `Err` says what the recording lacks.
+pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, String> {
+    let mut c = Collector::new(options);
+    for m in &rec.messages {
+        c.take(m);
+    }
+    let truncated = rec.truncated.as_ref().map(|t| t.reason.clone());
+    let pic = c.finish(&rec.meta, truncated, options)?;
+    draw::svg(&pic, options)
+}
+
+/// Whether `out` is to be a PNG (else an SVG); another extension is an error naming it.
+fn picture_kind(out: &Path) -> Result<bool, RecordError> {
     let ext = out
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let png = match ext.as_deref() {
-        Some("svg") => false,
-        Some("png") if cfg!(feature = "png") => true,
+    match ext.as_deref() {
+        Some("svg") => Ok(false),
+        Some("png") if cfg!(feature = "png") => Ok(true),
         other => {
             let formats = if cfg!(feature = "png") {
                 ".svg or .png"
             } else {
                 ".svg (PNG needs mobot-sim's `png` feature)"
             };
-            return Err(RecordError::UnsupportedFormat {
-                file,
+            Err(RecordError::UnsupportedFormat {
+                file: out.display().to_string(),
                 reason: format!(
                     "cannot draw a `{}` file: give a {formats} name",
                     other.unwrap_or("")
                 ),
-            });
+            })
         }
-    };
-    let svg = render_svg(rec, options).map_err(|reason| RecordError::Corrupt {
-        file: file.clone(),
-        reason,
-    })?;
+    }
+}
+
+fn write_picture(out: &Path, svg: String, png: bool) -> Result<(), RecordError> {
     let bytes = if png {
         rasterise(&svg).map_err(|reason| RecordError::UnsupportedFormat {
-            file: file.clone(),
+            file: out.display().to_string(),
             reason: format!("cannot rasterise the picture: {reason}"),
         })?
     } else {
@@ -126,32 +193,6 @@ fn rasterise(_svg: &str) -> Result<Vec<u8>, String> {
     Err("PNG needs mobot-sim's `png` feature".into())
 }
 
-/// A planar pose, millimetres and radians.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct P {
-    x: f64,
-    y: f64,
-    th: f64,
-}
-
-impl P {
-    fn apply(&self, q: [f64; 2]) -> [f64; 2] {
-        let (s, c) = libm::sincos(self.th);
-        [self.x + c * q[0] - s * q[1], self.y + s * q[0] + c * q[1]]
-    }
-
-    /// `self` seen from frame `f`.
-    fn relative_to(&self, f: &P) -> P {
-        let (s, c) = libm::sincos(f.th);
-        let (dx, dy) = (self.x - f.x, self.y - f.y);
-        P {
-            x: c * dx + s * dy,
-            y: -s * dx + c * dy,
-            th: self.th - f.th,
-        }
-    }
-}
-
 fn num(v: &Value, path: &[&str]) -> Option<f64> {
     let mut v = v;
     for k in path {
@@ -173,102 +214,10 @@ fn pose_of(v: &Value) -> Option<P> {
     })
 }
 
-enum Body {
-    Object(Vec<[f64; 2]>),
-    Disc(f64),
-    Rect(f64, f64),
-}
-
-struct Event {
-    kind: String,
-    at: [f64; 2],
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-fn marker(kind: &str) -> Option<(&'static str, &'static str)> {
-    // (label, colour) of the event kinds the picture marks.
-    Some(match kind {
-        "impediment" => ("impediment", "#d62728"),
-        "collision" => ("collision", "#8b0000"),
-        "contact_change" => ("contact made", "#2ca02c"),
-        "contact_break" => ("contact broken", "#ff7f0e"),
-        "cache_write_out" => ("cache write-out", "#9467bd"),
-        "blow_up" => ("blow-up", "#000000"),
-        _ => return None,
-    })
-}
-
-fn draw_marker(svg: &mut String, kind: &str, x: f64, y: f64) {
-    let Some((_, c)) = marker(kind) else { return };
-    let _ = match kind {
-        "impediment" => write!(
-            svg,
-            r#"<path d="M{:.1} {:.1}l8 8m0 -8l-8 8" stroke="{c}" stroke-width="2"/>"#,
-            x - 4.0,
-            y - 4.0
-        ),
-        "collision" => write!(svg, r#"<circle cx="{x:.1}" cy="{y:.1}" r="5" fill="{c}"/>"#),
-        "contact_change" => write!(
-            svg,
-            r#"<circle cx="{x:.1}" cy="{y:.1}" r="2.5" fill="{c}"/>"#
-        ),
-        "contact_break" => write!(
-            svg,
-            r#"<circle cx="{x:.1}" cy="{y:.1}" r="3.5" fill="none" stroke="{c}" stroke-width="1.5"/>"#
-        ),
-        "cache_write_out" => write!(
-            svg,
-            r#"<rect x="{:.1}" y="{:.1}" width="8" height="8" fill="{c}"/>"#,
-            x - 4.0,
-            y - 4.0
-        ),
-        _ => write!(
-            svg,
-            r#"<path d="M{:.1} {:.1}l14 14m0 -14l-14 14" stroke="{c}" stroke-width="3"/>"#,
-            x - 7.0,
-            y - 7.0
-        ),
-    };
-}
-
-fn colour(i: usize) -> String {
-    let c = ROBOT_COLOURS[i % ROBOT_COLOURS.len()];
-    format!(
-        "#{:02x}{:02x}{:02x}",
-        (c[0] * 255.0).round() as u8,
-        (c[1] * 255.0).round() as u8,
-        (c[2] * 255.0).round() as u8
-    )
-}
-
-/// A round scale-bar length (1, 2 or 5 × 10ⁿ mm) near `target` mm.
-fn nice(target: f64) -> f64 {
-    let p = libm::pow(10.0, libm::floor(libm::log10(target.max(1.0))));
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|k| k * p)
-        .rfind(|&v| v <= target)
-        .unwrap_or(p)
-}
-
-/// The SVG text of a picture of `rec`; `Err` says what the recording lacks.
-pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, String> {
-    // The scene: who is what (first /scene message).
-    let scene = rec
-        .on("/scene")
-        .next()
-        .ok_or("the recording has no /scene message")?;
-    let mut bodies: BTreeMap<String, Body> = BTreeMap::new();
-    let mut robots: Vec<String> = Vec::new();
-    let mut objects: Vec<String> = Vec::new();
-    let mut walls: Vec<Vec<[f64; 2]>> = Vec::new();
-    for e in scene.data["entities"].as_array().into_iter().flatten() {
+/// Who is what, from a `/scene` message.
+fn scene_of(data: &Value) -> Scene {
+    let mut s = Scene::default();
+    for e in data["entities"].as_array().into_iter().flatten() {
         let kind = e["metadata"][0]["value"].as_str().unwrap_or("");
         let frame = e["frame_id"].as_str().unwrap_or("").to_string();
         match kind {
@@ -280,7 +229,7 @@ pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, St
                     num(c, &["size", "y"]),
                 ) {
                     let (hx, hy) = (w * 500.0, d * 500.0);
-                    walls.push(
+                    s.walls.push(
                         [[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]]
                             .iter()
                             .map(|q| p.apply(*q))
@@ -295,8 +244,8 @@ pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, St
                     .flatten()
                     .filter_map(|p| Some([p["x"].as_f64()? * 1e3, p["y"].as_f64()? * 1e3]))
                     .collect();
-                objects.push(frame.clone());
-                bodies.insert(frame, Body::Object(pts));
+                s.objects.push(frame.clone());
+                s.bodies.insert(frame, Body::Object(pts));
             }
             "robot" => {
                 let body = if let Some(d) = num(&e["cylinders"][0], &["size", "x"]) {
@@ -308,342 +257,129 @@ pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, St
                         num(c, &["size", "y"]).unwrap_or(0.3) * 1e3,
                     )
                 };
-                robots.push(frame.clone());
-                bodies.insert(frame, body);
+                s.robots.push(frame.clone());
+                s.bodies.insert(frame, body);
             }
             _ => {}
         }
     }
-    // Poses over time (/tf), in the chosen frame.
-    let mut samples: Vec<(u64, BTreeMap<String, P>)> = Vec::new();
-    for m in rec.on("/tf") {
-        let mut poses = BTreeMap::new();
-        for t in m.data["transforms"].as_array().into_iter().flatten() {
-            let name = t["child_frame_id"].as_str().unwrap_or("").to_string();
-            let p = P {
-                x: num(t, &["translation", "x"]).unwrap_or(0.0) * 1e3,
-                y: num(t, &["translation", "y"]).unwrap_or(0.0) * 1e3,
-                th: 2.0
-                    * libm::atan2(
-                        num(t, &["rotation", "z"]).unwrap_or(0.0),
-                        num(t, &["rotation", "w"]).unwrap_or(1.0),
-                    ),
-            };
-            poses.insert(name, p);
+    s
+}
+
+/// What a picture keeps of a recording read one message at a time.
+struct Collector {
+    frame: Option<String>,
+    scene: Option<Scene>,
+    /// Poses in the world frame, of the bodies the scene names.
+    samples: Decimated<(u64, BTreeMap<String, P>)>,
+    /// The frame object's latest pose (world frame), for placing events.
+    frame_pose: Option<P>,
+    events: Decimated<Event>,
+    counts: BTreeMap<String, usize>,
+    end: u64,
+}
+
+impl Collector {
+    fn new(options: &RenderOptions) -> Self {
+        Collector {
+            frame: options.object_frame.clone(),
+            scene: None,
+            samples: Decimated::new(MAX_SAMPLES),
+            frame_pose: None,
+            events: Decimated::new(MAX_EVENTS),
+            counts: BTreeMap::new(),
+            end: 0,
         }
-        samples.push((m.log_time, poses));
     }
-    if samples.is_empty() {
-        return Err("the recording has no /tf message".into());
-    }
-    // The frame object's own poses (world frame), for placing events.
-    let frames: Vec<(u64, Option<P>)> = samples
-        .iter()
-        .map(|(t, poses)| {
-            let f = options
-                .object_frame
-                .as_ref()
-                .and_then(|n| poses.get(n).copied());
-            (*t, f)
-        })
-        .collect();
-    let frame_at = |t: u64| -> Option<P> {
-        let i = frames.partition_point(|(st, _)| *st <= t).saturating_sub(1);
-        frames[i].1
-    };
-    if let Some(name) = &options.object_frame {
-        if !objects.contains(name) {
-            return Err(format!("no object named `{name}` to draw in the frame of"));
+
+    fn take(&mut self, m: &RecordedMessage) {
+        self.end = self.end.max(m.log_time);
+        match m.topic.as_str() {
+            "/scene" if self.scene.is_none() => self.scene = Some(scene_of(&m.data)),
+            "/tf" => {
+                // Before the scene, nobody is known: mobot writes the scene first.
+                let Some(scene) = &self.scene else { return };
+                let mut poses = BTreeMap::new();
+                for t in m.data["transforms"].as_array().into_iter().flatten() {
+                    let name = t["child_frame_id"].as_str().unwrap_or("");
+                    let Some((name, _)) = scene.bodies.get_key_value(name) else {
+                        continue;
+                    };
+                    let p = P {
+                        x: num(t, &["translation", "x"]).unwrap_or(0.0) * 1e3,
+                        y: num(t, &["translation", "y"]).unwrap_or(0.0) * 1e3,
+                        th: 2.0
+                            * libm::atan2(
+                                num(t, &["rotation", "z"]).unwrap_or(0.0),
+                                num(t, &["rotation", "w"]).unwrap_or(1.0),
+                            ),
+                    };
+                    poses.insert(name.clone(), p);
+                }
+                if let Some(f) = &self.frame {
+                    self.frame_pose = poses.get(f).copied();
+                }
+                self.samples.push((m.log_time, poses));
+            }
+            "/events" => {
+                let kind = m.data["kind"].as_str().unwrap_or("");
+                if marker(kind).is_none() {
+                    return;
+                }
+                *self.counts.entry(kind.to_string()).or_default() += 1;
+                let w = P {
+                    x: m.data["x_mm"].as_f64().unwrap_or(0.0),
+                    y: m.data["y_mm"].as_f64().unwrap_or(0.0),
+                    th: 0.0,
+                };
+                let p = self.frame_pose.map_or(w, |f| w.relative_to(&f));
+                self.events.push(Event {
+                    kind: kind.to_string(),
+                    at: [p.x, p.y],
+                });
+            }
+            _ => {}
         }
-        for (_, poses) in samples.iter_mut() {
-            if let Some(f) = poses.get(name).copied() {
-                for p in poses.values_mut() {
-                    *p = p.relative_to(&f);
+    }
+
+    /// The picture of what was taken, in the frame the options name.
+    fn finish(
+        self,
+        meta: &super::RecordingMeta,
+        truncated: Option<String>,
+        options: &RenderOptions,
+    ) -> Result<Picture, String> {
+        let scene = self.scene.ok_or("the recording has no /scene message")?;
+        if self.samples.seen() == 0 {
+            return Err("the recording has no /tf message".into());
+        }
+        let mut samples = self.samples.into_vec();
+        if let Some(name) = &options.object_frame {
+            if !scene.objects.contains(name) {
+                return Err(format!("no object named `{name}` to draw in the frame of"));
+            }
+            for (_, poses) in samples.iter_mut() {
+                if let Some(f) = poses.get(name).copied() {
+                    for p in poses.values_mut() {
+                        *p = p.relative_to(&f);
+                    }
                 }
             }
         }
-    }
-    let mut events: Vec<Event> = Vec::new();
-    for m in rec.on("/events") {
-        let kind = m.data["kind"].as_str().unwrap_or("").to_string();
-        if marker(&kind).is_none() {
-            continue;
-        }
-        let w = P {
-            x: m.data["x_mm"].as_f64().unwrap_or(0.0),
-            y: m.data["y_mm"].as_f64().unwrap_or(0.0),
-            th: 0.0,
+        let title = if meta.scenario_name.is_empty() {
+            "mobot recording".to_string()
+        } else {
+            meta.scenario_name.clone()
         };
-        let p = frame_at(m.log_time).map_or(w, |f| w.relative_to(&f));
-        events.push(Event {
-            kind,
-            at: [p.x, p.y],
-        });
-    }
-    // The snapshots, evenly spaced over the samples.
-    let k = options.snapshots.max(2).min(samples.len().max(1));
-    let picks: Vec<usize> = (0..k)
-        .map(|i| {
-            if k == 1 {
-                0
-            } else {
-                (i * (samples.len() - 1) + (k - 1) / 2) / (k - 1)
-            }
+        Ok(Picture {
+            scene,
+            samples,
+            events: self.events.into_vec(),
+            counts: self.counts,
+            title,
+            seed: meta.seed,
+            end_s: self.end as f64 * 1e-9,
+            truncated,
         })
-        .collect();
-    // Everything drawn, for the bounds.
-    let outline = |name: &str, p: &P| -> Vec<[f64; 2]> {
-        match bodies.get(name) {
-            Some(Body::Object(pts)) => pts.iter().map(|q| p.apply(*q)).collect(),
-            Some(Body::Rect(l, w)) => [
-                [-l / 2.0, -w / 2.0],
-                [l / 2.0, -w / 2.0],
-                [l / 2.0, w / 2.0],
-                [-l / 2.0, w / 2.0],
-            ]
-            .iter()
-            .map(|q| p.apply(*q))
-            .collect(),
-            Some(Body::Disc(r)) => vec![[p.x - r, p.y - r], [p.x + r, p.y + r]],
-            None => vec![[p.x, p.y]],
-        }
-    };
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    let mut grow = |q: [f64; 2]| {
-        if q[0].is_finite() && q[1].is_finite() {
-            for d in 0..2 {
-                lo[d] = lo[d].min(q[d]);
-                hi[d] = hi[d].max(q[d]);
-            }
-        }
-    };
-    for (_, poses) in &samples {
-        for (name, p) in poses {
-            for q in outline(name, p) {
-                grow(q);
-            }
-        }
     }
-    // Walls are drawn but do not stretch the picture: they are clipped to the bodies' extent.
-    for e in &events {
-        grow(e.at);
-    }
-    if !lo[0].is_finite() {
-        return Err("nothing to draw: no finite pose".into());
-    }
-    let pad = 0.05 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(500.0);
-    let (x0, y1) = (lo[0] - pad, hi[1] + pad);
-    let (wmm, hmm) = (hi[0] - lo[0] + 2.0 * pad, hi[1] - lo[1] + 2.0 * pad);
-    let map_w = options.width_px.max(200.0);
-    let s = map_w / wmm;
-    let map_h = (hmm * s).max(120.0);
-    let legend_w = 260.0;
-    let legend_lines = 8 + robots.len() + objects.len() + k;
-    let height = map_h.max(30.0 + 17.0 * legend_lines as f64);
-    let px = |q: [f64; 2]| (((q[0] - x0) * s), ((y1 - q[1]) * s));
-    let mut svg = String::new();
-    let _ = write!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{:.0}" height="{:.0}" viewBox="0 0 {:.0} {:.0}" font-family="sans-serif" font-size="12">"#,
-        map_w + legend_w,
-        height,
-        map_w + legend_w,
-        height
-    );
-    let _ = write!(
-        svg,
-        r##"<rect width="100%" height="100%" fill="#ffffff"/><rect width="{map_w:.0}" height="{map_h:.0}" fill="#f4f3ee"/>"##
-    );
-    let _ = write!(
-        svg,
-        r#"<clipPath id="map"><rect width="{map_w:.0}" height="{map_h:.0}"/></clipPath><g clip-path="url(#map)">"#
-    );
-    let poly = |pts: &[[f64; 2]]| -> String {
-        pts.iter()
-            .map(|q| {
-                let (x, y) = px(*q);
-                format!("{x:.1},{y:.1}")
-            })
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    if options.object_frame.is_none() {
-        for w in &walls {
-            let _ = write!(svg, r##"<polygon points="{}" fill="#595959"/>"##, poly(w));
-        }
-    }
-    // Object snapshots, later ones darker, lettered.
-    let letters = "abcdefghijklmnopqrstuvwxyz";
-    for (j, &i) in picks.iter().enumerate() {
-        let (_, poses) = &samples[i];
-        let opacity = 0.06 + 0.3 * j as f64 / (k - 1).max(1) as f64;
-        for name in &objects {
-            let Some(p) = poses.get(name) else { continue };
-            let _ = write!(
-                svg,
-                r##"<polygon points="{}" fill="#8c5729" fill-opacity="{opacity:.2}" stroke="#8c5729" stroke-width="1.2"/>"##,
-                poly(&outline(name, p))
-            );
-            let (x, y) = px([p.x, p.y]);
-            let letter = letters.chars().nth(j % 26).unwrap_or('?');
-            let _ = write!(
-                svg,
-                r##"<text x="{:.1}" y="{:.1}" fill="#5a3515" text-anchor="middle">({letter})</text>"##,
-                x,
-                y + 4.0
-            );
-        }
-    }
-    // Tracks.
-    let track = |name: &str| -> Vec<[f64; 2]> {
-        samples
-            .iter()
-            .filter_map(|(_, poses)| poses.get(name).map(|p| [p.x, p.y]))
-            .collect()
-    };
-    for name in &objects {
-        let _ = write!(
-            svg,
-            r##"<polyline points="{}" fill="none" stroke="#8c5729" stroke-width="1" stroke-dasharray="4 3"/>"##,
-            poly(&track(name))
-        );
-    }
-    for (ri, name) in robots.iter().enumerate() {
-        let c = colour(ri);
-        let _ = write!(
-            svg,
-            r#"<polyline points="{}" fill="none" stroke="{c}" stroke-width="1.6" stroke-opacity="0.85"/>"#,
-            poly(&track(name))
-        );
-        for (j, &i) in picks.iter().enumerate() {
-            let Some(p) = samples[i].1.get(name) else {
-                continue;
-            };
-            let last = j + 1 == picks.len();
-            let fill = if last { c.as_str() } else { "none" };
-            let (cx, cy) = px([p.x, p.y]);
-            let front = match bodies.get(name) {
-                Some(Body::Disc(r)) => {
-                    let _ = write!(
-                        svg,
-                        r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="{fill}" fill-opacity="0.5" stroke="{c}" stroke-width="1"/>"#,
-                        r * s
-                    );
-                    *r
-                }
-                Some(Body::Rect(l, _)) => {
-                    let _ = write!(
-                        svg,
-                        r#"<polygon points="{}" fill="{fill}" fill-opacity="0.5" stroke="{c}" stroke-width="1"/>"#,
-                        poly(&outline(name, p))
-                    );
-                    l / 2.0
-                }
-                _ => 150.0,
-            };
-            let (hx, hy) = px(p.apply([front, 0.0]));
-            let _ = write!(
-                svg,
-                r#"<line x1="{cx:.1}" y1="{cy:.1}" x2="{hx:.1}" y2="{hy:.1}" stroke="{c}" stroke-width="1.5"/>"#
-            );
-        }
-    }
-    for e in &events {
-        let (x, y) = px(e.at);
-        draw_marker(&mut svg, &e.kind, x, y);
-    }
-    svg.push_str("</g>");
-    // Scale bar.
-    let bar = nice(wmm / 5.0);
-    let (bx, by) = (12.0, map_h - 14.0);
-    let label = if bar >= 1000.0 {
-        format!("{} m", bar / 1000.0)
-    } else {
-        format!("{bar} mm")
-    };
-    let _ = write!(
-        svg,
-        r##"<path d="M{bx} {:.1}v6h{:.1}v-6" fill="none" stroke="#000" stroke-width="1.5"/><text x="{:.1}" y="{:.1}" text-anchor="middle">{label}</text>"##,
-        by - 6.0,
-        bar * s,
-        bx + bar * s / 2.0,
-        by - 9.0
-    );
-    // Legend.
-    let lx = map_w + 14.0;
-    let mut ly = 22.0;
-    let mut line = |svg: &mut String, text: &str, bold: bool| {
-        let weight = if bold { r#" font-weight="bold""# } else { "" };
-        let _ = write!(
-            svg,
-            r#"<text x="{:.1}" y="{ly:.1}"{weight}>{}</text>"#,
-            lx + 22.0,
-            esc(text)
-        );
-        ly += 17.0;
-        ly - 17.0
-    };
-    let title = if rec.meta.scenario_name.is_empty() {
-        "mobot recording".to_string()
-    } else {
-        rec.meta.scenario_name.clone()
-    };
-    line(&mut svg, &title, true);
-    line(
-        &mut svg,
-        &format!(
-            "seed {}, {:.1} s simulated",
-            rec.meta.seed,
-            rec.end_time_s()
-        ),
-        false,
-    );
-    let frame_note = match &options.object_frame {
-        Some(o) => format!("in the frame of {o}"),
-        None => "world frame, x right, y up".to_string(),
-    };
-    line(&mut svg, &frame_note, false);
-    for (ri, name) in robots.iter().enumerate() {
-        let y = line(&mut svg, &format!("robot {name}"), false);
-        let _ = write!(
-            svg,
-            r#"<line x1="{lx:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{}" stroke-width="3"/>"#,
-            y - 4.0,
-            lx + 16.0,
-            y - 4.0,
-            colour(ri)
-        );
-    }
-    for name in &objects {
-        let y = line(&mut svg, &format!("object {name} (origin dashed)"), false);
-        let _ = write!(
-            svg,
-            r##"<rect x="{lx:.1}" y="{:.1}" width="16" height="9" fill="#8c5729" fill-opacity="0.3" stroke="#8c5729"/>"##,
-            y - 9.0
-        );
-    }
-    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
-    for e in &events {
-        *counts.entry(e.kind.as_str()).or_default() += 1;
-    }
-    for (kind, n) in &counts {
-        let (label, _) = marker(kind).unwrap_or(("", ""));
-        let y = line(&mut svg, &format!("{label} ({n})"), false);
-        draw_marker(&mut svg, kind, lx + 8.0, y - 4.0);
-    }
-    line(&mut svg, "snapshots:", false);
-    for (j, &i) in picks.iter().enumerate() {
-        let letter = letters.chars().nth(j % 26).unwrap_or('?');
-        line(
-            &mut svg,
-            &format!("({letter}) t = {:.1} s", samples[i].0 as f64 * 1e-9),
-            false,
-        );
-    }
-    if let Some(t) = &rec.truncated {
-        line(&mut svg, &format!("TRUNCATED: {}", t.reason), true);
-    }
-    svg.push_str("</svg>\n");
-    Ok(svg)
 }
