@@ -1,4 +1,5 @@
-//! `mobot render FILE.mcap -o OUT.svg`: a picture of a recording.
+//! `mobot render FILE.mcap -o OUT.svg`: a picture of a recording, read as a stream (memory does
+//! not grow with its length: see `mobot_sim::record::render_file`).
 
 use std::path::Path;
 
@@ -16,8 +17,7 @@ pub fn render(file: &Path, out: &Path) -> Result<(), Failure> {
         exts: &["svg", "png"],
     };
     check_outputs(&[output], &[("the recording being drawn", file)])?;
-    let rec = record::read(file).map_err(bad_input)?;
-    record::render(&rec, out).map_err(bad_input)?;
+    record::render_file(file, out, &record::RenderOptions::default()).map_err(bad_input)?;
     note!("wrote {}", escaped(&out.display().to_string()));
     Ok(())
 }

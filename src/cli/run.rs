@@ -2,7 +2,6 @@
 //! optionally record and draw, and report. Ctrl-C stops the run at the next tick, finishes the
 //! recording, and still reports.
 
-use std::io::Cursor;
 use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -10,8 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::Args;
 
-use mobot_sim::record::{self, RecordError, Recorder, RecordingMeta};
-use mobot_sim::runner::Runner;
+use mobot_sim::record::{self, Recorder, RecordingMeta, RenderOptions};
 use mobot_sim::session::{GoalStatus, Reason, Session, Summary};
 
 use super::out::{escaped, note, out, say};
@@ -53,36 +51,23 @@ fn positive_seconds(s: &str) -> Result<f64, String> {
     }
 }
 
-/// Where the run is being recorded.
-enum Sink<'m> {
-    File(Recorder<std::io::BufWriter<std::fs::File>>),
-    Memory(Recorder<&'m mut Cursor<Vec<u8>>>),
+/// The recording of a run drawn but not kept (`--picture` without `--record`): a file in the
+/// temporary directory, so that memory does not grow with the run; removed when dropped.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new() -> Scratch {
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.subsec_nanos());
+        let name = format!("mobot-picture-{}-{nanos}.mcap", std::process::id());
+        Scratch(std::env::temp_dir().join(name))
+    }
 }
 
-impl Sink<'_> {
-    fn record_tick(&mut self, runner: &Runner) -> Result<(), RecordError> {
-        match self {
-            Sink::File(r) => r.record_tick(runner),
-            Sink::Memory(r) => r.record_tick(runner),
-        }
-    }
-
-    fn record_error(
-        &mut self,
-        runner: &Runner,
-        e: &mobot_sim::SimError,
-    ) -> Result<(), RecordError> {
-        match self {
-            Sink::File(r) => r.record_error(runner, e),
-            Sink::Memory(r) => r.record_error(runner, e),
-        }
-    }
-
-    fn finish(self) -> Result<(), RecordError> {
-        match self {
-            Sink::File(r) => r.finish().map(|_| ()),
-            Sink::Memory(r) => r.finish().map(|_| ()),
-        }
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
     }
 }
 
@@ -107,15 +92,14 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
             .map_err(|e| Failure::BadInput(format!("--timeout {t}: {e}")))?;
     }
     let meta = meta(&session);
-    let mut memory = Cursor::new(Vec::new());
-    let mut sink = match (&args.record, &args.picture) {
-        (Some(path), _) => Some(Sink::File(
-            Recorder::create(path, &meta, session.runner()).map_err(bad_input)?,
-        )),
-        (None, Some(_)) => Some(Sink::Memory(
-            Recorder::new(&mut memory, &meta, session.runner()).map_err(bad_input)?,
-        )),
-        (None, None) => None,
+    let scratch = (args.record.is_none() && args.picture.is_some()).then(Scratch::new);
+    let recording = args
+        .record
+        .as_deref()
+        .or(scratch.as_ref().map(|s| s.0.as_path()));
+    let mut sink = match recording {
+        Some(path) => Some(Recorder::create(path, &meta, session.runner()).map_err(bad_input)?),
+        None => None,
     };
 
     let interrupted = Arc::new(AtomicBool::new(false));
@@ -146,7 +130,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
         // The file says why it ends; a failure to say so is secondary to the run's.
         let _ = sink.record_error(session.runner(), e);
     }
-    let finished = sink.map(Sink::finish);
+    let finished = sink.map(Recorder::finish);
     let summary = result.map_err(|e| {
         Failure::Failed(Some(format!(
             "error: the simulation failed at {:.3} s: {e}",
@@ -163,14 +147,10 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
             "error: recording failed: {e}"
         ))));
     }
-    if let Some(picture) = &args.picture {
-        let rec = match &args.record {
-            Some(path) => record::read(path),
-            None => record::read_bytes(memory.get_ref()),
-        }
-        .map_err(bad_input)?;
-        record::render(&rec, picture).map_err(bad_input)?;
+    if let (Some(picture), Some(recording)) = (&args.picture, recording) {
+        record::render_file(recording, picture, &RenderOptions::default()).map_err(bad_input)?;
     }
+    drop(scratch);
 
     if args.json {
         say!("{}", json::summary(&summary));
