@@ -133,3 +133,34 @@ fn a_recording_longer_than_memory_is_drawn_in_300_mb_from_capped_samples() {
         );
     }
 }
+
+#[test]
+fn a_recording_cut_before_its_scene_is_an_error_naming_the_recording() {
+    // Found by tests/prop_recordings.rs: the error named the picture, not the recording.
+    let d = dir("no-scene");
+    let (mcap, svg) = (d.join("align.mcap"), d.join("align.svg"));
+    run("align", "1", &mcap, &svg);
+    let bytes = std::fs::read(&mcap).unwrap();
+    let mut first_chunk = 8;
+    while bytes[first_chunk] != 0x06 {
+        let len = u64::from_le_bytes(bytes[first_chunk + 1..first_chunk + 9].try_into().unwrap());
+        first_chunk += 9 + len as usize;
+    }
+    let cut = d.join("cut.mcap");
+    // The header and the metadata, cut inside the first chunk: no message is whole.
+    let rec = mobot_sim::record::read(&mcap).unwrap();
+    assert!(rec.on("/scene").count() > 0);
+    std::fs::write(&cut, &bytes[..first_chunk + 20]).unwrap();
+    let out = d.join("cut.svg");
+    let o = mobot(&["render", s(&cut), "-o", s(&out)]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!(
+            "{}: corrupt recording: the recording has no /scene",
+            s(&cut)
+        )) && err.contains("cut off after"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}

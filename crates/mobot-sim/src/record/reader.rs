@@ -249,6 +249,11 @@ impl<'r> MessageStream<'r> {
         self.truncated.as_ref()
     }
 
+    /// A corruption error naming this stream's file (for what a reader of its messages finds).
+    pub fn corrupt(&self, reason: String) -> RecordError {
+        self.frames.corrupt(reason)
+    }
+
     /// The byte offset of the record, or the chunk, that held the last message given.
     pub fn last_offset(&self) -> u64 {
         self.last_at

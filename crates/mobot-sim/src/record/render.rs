@@ -92,13 +92,24 @@ pub fn render_stream(
         c.take(&m);
     }
     let truncated = stream.truncated().map(|t| t.reason.clone());
-    let svg = c
+    // What the recording lacks is said of the recording (and where it is cut, if it is).
+    let lacks = |reason: String| match stream.truncated() {
+        Some(t) => stream.corrupt(format!(
+            "{reason} (the file is cut off after {} bytes: {})",
+            t.valid_bytes, t.reason
+        )),
+        None => stream.corrupt(reason),
+    };
+    let pic = c
         .finish(stream.meta(), truncated, options)
-        .and_then(|pic| draw::svg(&pic, options))
-        .map_err(|reason| RecordError::Corrupt {
-            file: out.display().to_string(),
-            reason,
+        .map_err(|e| match e {
+            Cannot::Lacks(r) => lacks(r),
+            Cannot::NoFrame(reason) => RecordError::Corrupt {
+                file: out.display().to_string(),
+                reason,
+            },
         })?;
+    let svg = draw::svg(&pic, options).map_err(lacks)?;
     write_picture(out, svg, png)
 }
 
@@ -109,7 +120,9 @@ pub fn render_svg(rec: &Recording, options: &RenderOptions) -> Result<String, St
         c.take(m);
     }
     let truncated = rec.truncated.as_ref().map(|t| t.reason.clone());
-    let pic = c.finish(&rec.meta, truncated, options)?;
+    let pic = c
+        .finish(&rec.meta, truncated, options)
+        .map_err(Cannot::reason)?;
     draw::svg(&pic, options)
 }
 
@@ -266,6 +279,22 @@ fn scene_of(data: &Value) -> Scene {
     s
 }
 
+/// Why there is no picture.
+enum Cannot {
+    /// The recording lacks what a picture needs.
+    Lacks(String),
+    /// The options name a frame the recording does not have.
+    NoFrame(String),
+}
+
+impl Cannot {
+    fn reason(self) -> String {
+        match self {
+            Cannot::Lacks(r) | Cannot::NoFrame(r) => r,
+        }
+    }
+}
+
 /// What a picture keeps of a recording read one message at a time.
 struct Collector {
     frame: Option<String>,
@@ -348,15 +377,19 @@ impl Collector {
         meta: &super::RecordingMeta,
         truncated: Option<String>,
         options: &RenderOptions,
-    ) -> Result<Picture, String> {
-        let scene = self.scene.ok_or("the recording has no /scene message")?;
+    ) -> Result<Picture, Cannot> {
+        let scene = self
+            .scene
+            .ok_or_else(|| Cannot::Lacks("the recording has no /scene message".into()))?;
         if self.samples.seen() == 0 {
-            return Err("the recording has no /tf message".into());
+            return Err(Cannot::Lacks("the recording has no /tf message".into()));
         }
         let mut samples = self.samples.into_vec();
         if let Some(name) = &options.object_frame {
             if !scene.objects.contains(name) {
-                return Err(format!("no object named `{name}` to draw in the frame of"));
+                return Err(Cannot::NoFrame(format!(
+                    "no object named `{name}` to draw in the frame of"
+                )));
             }
             for (_, poses) in samples.iter_mut() {
                 if let Some(f) = poses.get(name).copied() {
