@@ -6,188 +6,32 @@
 //! seeded mass in 20-30 kg (up to twice TOMMY's 15 kg), μ_s = 0.5, μ_c = 0.3, at a seeded heading;
 //! TOMMYs at seeded random starting contacts on its faces (anywhere a robot radius from a corner
 //! and two diameters from each other), facing the face within ±5°. Every robot runs the same
-//! `async_online` program with default parameters and its own seed; nothing else.
+//! `async_online` program with default parameters and its own seed; nothing else. The defaults
+//! track the face during the push (`retrack` 20°, see the protocol's docs); by hand,
+//! `ASYNC_RETRACK=0` gives the report's push-track, its heading held for the whole push.
 //!
-//! Measured with the defaults, which track the face during the push (`retrack` 20°, see the
-//! protocol's docs; 2026-12-12, the file in 150 s of wall time on two cores):
+//! - **Three revolutions** (`two_robots_turn_the_couch_three_revolutions_one_way`, seeds 0-19):
+//!   two robots. Asserted: at least 95 % turn the couch 1080° clockwise within 1200 s, and every
+//!   run ends more than a revolution clockwise without ever turning back by half a revolution.
+//! - **Robot count** (`three_and_four_robots_running_the_same_program_turn_it_the_same_way`,
+//!   seeds 0-9, 300 s, 1-4 robots). Asserted: the same output, every run clockwise and at least
+//!   90 % by 90° or more, and two robots faster than one. Printed, not claimed: the rate against
+//!   the count, the [`Traffic`] that explains it, and the workspace (the couch centre's largest
+//!   distance from its start, the box it swept).
+//! - **One robot halted** (`when_one_robot_stops_the_other_carries_on_turning`, seeds 0-19):
+//!   robot 0's program ends at 60 s. Asserted: in at least 95 % the other turns the couch on by
+//!   90° or more between 100 s and 400 s. This leans on the sonar search
+//!   ([`seek`](mobot_circuits::seek), tests/seek.rs) turning to the nearest *extended* surface,
+//!   passing over a robot standing still.
+//! - **Traffic accounting** (`traffic_by_robot_count`, one seed, 60 s, 1-4 robots): every tick
+//!   and every degree is booked once. Given more seeds it is the diagnosis of where the robots'
+//!   time goes (`ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test -p mobot-circuits --test
+//!   async_online traffic -- --nocapture`; `ASYNC_ROBOTS`, `ASYNC_HALT=60`, `ASYNC_TRACE=1`,
+//!   `ASYNC_WHERE=100`, see the test's docs).
 //!
-//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, mean 340 s (3.18°/s);
-//!   the largest turn back in any run 28°;
-//! - rate against the robot count (seeds 0-9, 300 s): 1 robot 2.86°/s (per seed 2.69-2.99),
-//!   2 robots 3.19 (2.58-3.87), 3 robots 2.27 (1.46-2.56, −29 % of two), 4 robots 2.06 (−35 %).
-//!   Two robots beat one; three and four do not beat two. Robot time pushing the goal's way:
-//!   89 % alone, 46 %, 26 %, 18 % among 2, 3, 4; touching another robot 0 %, 0 %, 23 %, 20 %;
-//!   failed aligns 0 %, 2 %, 29 %, 21 % of program time. While two push the goal's way at once
-//!   the couch turns at 6.9°/s, while one does 3.1-3.5°/s: pushes add up, duty does not;
-//! - workspace: the couch centre at most 2.85 m from its start with one robot, 2.75, 2.92,
-//!   3.04 m with 2, 3, 4 (a lone robot tugs the couch round a circle instead of walking round it:
-//!   a large workspace, as section 7 says, but more robots take no less);
-//! - one of two robots halted at 60 s: in 19/20 runs the other turned the couch on by 90° or
-//!   more in the next 300 s (mean 447°; seed 10 only 31°).
-//! - nor is it the start: over 1200 s (seeds 0-7, `ASYNC_SEEDS=0..8 ASYNC_LIMIT=1200 cargo test
-//!   ... traffic -- --nocapture`, about 8 minutes) 2.93, 3.26, 2.37, 2.14°/s with 1-4 robots;
-//!   failed aligns 0 %, 3 %, 23 %, 25 % of program time; the couch centre at most 2.85, 4.31,
-//!   4.36, 5.65 m from its start (a lone robot tugs it round the same circle for good).
-//!
-//! Measured with the report's held heading (`ASYNC_RETRACK=0`, the default before tracking; all the
-//! diagnosis below is of it; seeds 0-19, deterministic; floor friction with the exact stick; about
-//! 3 minutes of wall time for the file on a quiet two-core machine, 166 s at 9dd79ef; 15 with
-//! `--test-threads 1` on two cores shared with four other builds):
-//!
-//! - two robots: 20/20 turned the couch 1080° clockwise within 1200 s, in 350-885 s (mean
-//!   643 s, 1.68°/s; on main after the servo's anti-windup and the extended-surface search;
-//!   with the anti-windup and the first search 350-852 s, mean 671 s; before both 350-896 s,
-//!   mean 645 s); the largest turn back (counter-clockwise from the furthest point reached) in
-//!   any run was 39° (56° before both). Without the protocol's repeated graze, 17/20 (mean
-//!   686 s; measured before both);
-//! - rate against the robot count (seeds 0-9, 300 s; the same main): 2 robots 1.61°/s (per
-//!   seed 1.34-1.88), 3 robots 1.39°/s (1.03-1.72, −14%), 4 robots 1.08°/s (0.50-1.64, −33%);
-//!   one robot alone 1.63°/s (1.37-1.75). With the anti-windup and the first search: 1.58,
-//!   1.48, 1.04; before both: 1.69, 1.39, 1.32, 1.64 alone. More robots are **not** faster
-//!   here, so the test asserts only that they turn it the same way. Impediments per run 3.9,
-//!   4.4, 16.6; grazes 6.5, 11.3, 33.1; missed spins 3.8, 6.1, 6.6 (2, 3, 4 robots);
-//! - workspace against the robot count (the same runs; section 7: "one robot alone can cause
-//!   reorientations by executing (push-track), but this may require a large workspace area"):
-//!   the couch centre's largest distance from its start is 1.42 m with one robot (per seed
-//!   1.07-2.15), 1.85 m with 2 (0.92-2.66), 2.46 m with 3 (1.51-4.66), 2.20 m with 4
-//!   (0.83-3.11); per revolution turned 1.06, 1.39, 2.17, 2.69 m; the bounding box of its path
-//!   2.68, 3.96, 6.27, 4.69 m². More robots take **more** room here, not less, so that is not
-//!   asserted either (not tested why; likely: a lone robot walks round the couch face after
-//!   face, so its pushes from the four sides roughly cancel in translation, while several
-//!   robots push at once from wherever they stand and the couch wanders);
-//! - one of two robots halted at 60 s: in 20/20 runs the other turned the couch on by 111-487°
-//!   in the next 300 s (mean 324°, 1.08°/s); before the anti-windup, with the first search,
-//!   20/20 by 93-600° (mean 336°); with the anti-windup and the first search 16/20 (below).
-//!
-//! # Why more robots are not faster (diagnosis)
-//!
-//! The rate test also prints [`Traffic`]: every robot classified at every control tick
-//! (touching another robot, drive saturated, pushing the goal's way, pushing against it, free)
-//! and the couch's turn booked under the number of robots pushing the goal's way at the time.
-//! `traffic_by_robot_count` checks that accounting (one seed, 60 s, 1-4 robots) and, given more
-//! seeds, prints the same for 1-4 robots, optionally with robot 0 halted and every step traced
-//! (`ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 ASYNC_ROBOTS=4 [ASYNC_HALT=60] [ASYNC_TRACE=1] cargo
-//! test -p mobot-circuits --test async_online traffic -- --nocapture`). Seeds 0-9, 300 s, 1, 2,
-//! 3, 4 robots (a tick counts as a push when the forward drive exceeds 10 N with a bumper
-//! closed; align's turns in contact also move the couch, so with one robot about 16 % of the
-//! turn is booked with nobody pushing):
-//!
-//! - **simultaneous pushes do add up.** While one robot pushes the goal's way the couch turns at
-//!   2.3-2.6°/s in the 2-4 robot runs (3.0°/s alone), while two do at 3.7-3.8°/s, while three
-//!   at 3.8-5.4°/s. So the hypothesis that one TOMMY, a velocity source up to 180 N, already
-//!   pushes the couch as fast as several is wrong: a second pusher at the same time adds ~40%.
-//!   Nor could a drive that slows under load (a DC motor's v = v0 (1 − F/F_stall)) make more
-//!   robots faster: it can only help while two or more push at once, and that is 9%, 9% and 11%
-//!   of the time with 2, 3, 4 robots (and a push slowed by its load is a saturated servo, which
-//!   footnote 7's detector reports as an impediment). It was not made;
-//! - **what does not grow is the duty.** The time with at least one robot pushing the goal's
-//!   way is 39% alone, 51% with 2, 44% with 3, 48% with 4; each robot's own share of pushing
-//!   falls from 39% alone to 30%, 18% and 15%. Pushing against the goal's sense is rare (1-3%
-//!   of robot time), saturated drives rarer (≤ 1%). (Ticks with no push counted still carry
-//!   4-28% of the turn at 0.1-0.75°/s: contacts the classification does not count as pushes,
-//!   such as align turning against the face.);
-//! - **where the time goes instead.** Touching another robot: 2%, 17%, 24% of robot time with
-//!   2, 3, 4 robots (15% and 22% re-measured with 3 and 4). And recovery: alone a robot spends
-//!   76% of its program time in push-track (align included), with 2-4 robots 47-49%; the rest
-//!   goes to spins (27-33%), grazes (9-16%) and sonar searches (9-10%; none alone), because the
-//!   others move the couch while a robot goes round a corner or backs off. Each extra robot's
-//!   push time is paid for with everybody's recovery time;
-//! - **robots meeting robots** (re-measured on 0f7fa5a; the runs print failed aligns, the
-//!   program's [`AsyncStep::Unaligned`], and how many ended touching another robot;
-//!   `ASYNC_WHERE=100` prints every second where each robot is on the couch's outline). A
-//!   push-track whose align cannot square up ends as a contact break: 0.3, 1.9, 7.5, 13.4 times
-//!   a run with 1, 2, 3, 4 robots, taking 3%, 5%, 18%, 22% of program time (about 20 s each:
-//!   align's four rotations times five reacquires). With one robot none of them touches another
-//!   robot; with 3 and 4 robots 4.8 and 10.1 a run do: a spin's or a sonar search's approach
-//!   met a robot standing at the couch, and a round rim never closes both front switches (the
-//!   ±15° pair is 40 mm off the line of centres, where two 152 mm rims are 10 mm apart, more
-//!   than the 7.8 mm travel). Traced (seed 2, 4 robots), two such pairs aligned on each other
-//!   for 30 s each while the couch stood still (35-80 s);
-//! - **one pusher is slower among more robots**: while exactly one robot pushes the goal's way
-//!   the couch turns at 3.03°/s alone, 2.61 with 2 robots, 2.65 with 3, 2.03 with 4
-//!   (re-measured). Not tested, but the likely cause: the others stand at the couch while
-//!   they align, turn or wait for their sonar, their drives holding position with up to
-//!   180 N, and the turning couch runs into them as into posts.
-//!
-//! Changes tried against that (seeds 0-9, 300 s, rate with 1, 2, 3, 4 robots, against 1.64,
-//! 1.58, 1.48, 1.04 unchanged); none made 3 or 4 robots faster than 2, so none was kept:
-//!
-//! - align giving up sooner (2 rotations, 1 reacquire): 1.30, 1.52, 1.28, 1.23; with 1
-//!   reacquire only: 1.34, 1.42, 1.28, 0.88; align cut off after 6 s: 1.10, 1.32, 1.12, 1.26.
-//!   Squaring up to the couch itself often takes that long (alone, failed aligns rose from
-//!   0.3 to 3-4 a run), and every failure is a spin that lands on robots again;
-//! - after a failed align, back off 150 mm and wait 3 s, then push-track again instead of
-//!   spinning: 1.64, 1.58, 1.38, 1.08 (failed aligns 41% and 51% of program time with 3 and 4:
-//!   two robots aligning on each other back off, wait and meet again); back off and turn 45°
-//!   toward the object's side instead: 1.64, 1.49, 1.32, 1.13;
-//! - idea (b), queueing on a face: a push ends when a switch 40° or more toward the slide side
-//!   stays pressed (a robot ahead in the path), and the robot squares up, stands off 60 mm and
-//!   waits 2 s: 1.64, 1.51, 1.38, 1.02, with only 0.8-2.5 such blocks a run: robots catching
-//!   up with each other *while pushing* is not where the time goes;
-//! - idea (c), quicker recovery: the spin's approach at 200 mm/s and its turns at 120°/s, the
-//!   graze at 200 mm/s and 120°/s: 1.59, 1.31, 1.23, 1.13 (more robots touching robots: 10%,
-//!   25%, 27% of robot time with 2, 3, 4).
-//!
-//! Tried later (seeds 0-9, 300 s, against 1.63, 1.61, 1.39, 1.08 unchanged; the code and the
-//! `ASYNC_*` knobs that turn each on are in commit f630ac1, e.g. `ASYNC_RETRACK=20
-//! ASYNC_SEEDS=0..10 ASYNC_LIMIT=300 cargo test ... traffic -- --nocapture` there); none made
-//! both 3 and 4 robots faster than 2, so none was kept:
-//!
-//! - a rim told from a face inside align: a contact that has not closed two neighbouring
-//!   switches at once gives up after one failed rotation (push-track's and the search's align;
-//!   `ASYNC_RIM=1`): 0.97, 1.03, 1.17 (4 robots not run). It gives up on faces too: a turn that
-//!   loses the contact closes no pair either, and squaring up to the couch often loses it (a
-//!   lone robot's spins rose to 46% of its program time, its searches to 21%);
-//! - robots not pushing give way: the translation's force limit 60 for every motion but the
-//!   push, and so while the robot turns (`ASYNC_GIVE_WAY=60`): 0.76, 1.11, 1.03 (4 not run); a
-//!   lone robot spent 27% of its time in sonar searches;
-//! - tracking the face inside push-track (now the default, `retrack`): when the bumpers read the
-//!   heading 20° or more further off the face normal than the push angle (the couch has turned
-//!   under the held heading), pause, turn back to 35° in place and push on: **2.86, 3.19**, 2.27,
-//!   2.06. Every count nearly doubles and two robots beat one, but 3 and 4 stay below 2
-//!   (touching robots 23% and 20% of robot time, failed aligns 29% and 21% of program time),
-//!   and it changes how a lone robot works: it rarely reaches the end of its face
-//!   (0-1 contact breaks in 300 s against 7-9), it tugs the couch round a circle (its centre
-//!   2.5-3.1 m from the start, its box about 9 m²: section 7's "large workspace"). At 10° it fires
-//!   on the 45° switch alone, so it re-aims without end (one robot 0.25); at 30° only a corner's
-//!   75° reading fires it (one robot 0.89); at 20° with the push at 80 mm/s: 2.02, 2.30, 1.60,
-//!   1.50;
-//! - the push's force limit 120 instead of 180 (`ASYNC_PUSH_TORQUE=120`): 1.51, 1.40, 1.35,
-//!   0.84 (impediments per run 1.2, 12.3, 17.2, 22.6 against 0, 3.9, 4.4, 16.6: a weaker
-//!   push stalls more; two pushing at once still turn it at 3.9°/s, as at 180);
-//! - the push's speed (`ASYNC_PUSH_VEL`): at 80 mm/s 1.85, 1.56, **1.66**, 1.19 (three faster
-//!   than two, four not: touching robots 3%, 9%, 18% of robot time with 2, 3, 4, failed aligns
-//!   5%, 11%, 17% of program time); at 60 mm/s 1.57, 1.17, 1.39, 1.17; at 100 mm/s 1.84,
-//!   1.75, 1.55, 1.09; at 180 mm/s 1.12, 1.11, 1.05, 1.06. The per-seed standard deviation is
-//!   0.1-0.5°/s, so a mean of ten seeds has a standard error of 0.03-0.17°/s (0.07 and 0.08 for
-//!   2 and 3 robots unchanged): 80 mm/s's three-beat-two (1.66 ± 0.16 against 1.56 ± 0.09) is
-//!   within it, and at no speed are both 3 and 4 robots faster than 2.
-//!
-//! Tried on top of tracking the face (2026-12-12, seeds 0-9, 300 s, against 2.86, 3.19, 2.27,
-//! 2.06; not kept):
-//!
-//! - a contact break only after 50 ticks with every switch open instead of 5 (the robot drives
-//!   on 60 mm after a face that ran away, catching it if another robot's push moved it): 2.86,
-//!   2.99, 2.17, 2.23;
-//! - after a failed align, back off 150 mm and search by sonar (which passes over robots
-//!   standing at the couch) instead of spinning: 2.86, 3.16, 2.23, 1.84.
-//!
-//! Nor is it the start: over 1200 s instead of 300 (seeds 0-7, unchanged protocol, `ASYNC_SEEDS=0..8
-//! ASYNC_LIMIT=1200 cargo test ... traffic -- --nocapture`, about 5 min) the rates are 1.57, 1.69,
-//! 1.55, 1.28°/s with 1, 2, 3, 4 robots (3 robots 8 % below 2, 4 robots 24 %), and failed aligns
-//! take 6 %, 9 %, 22 %, 24 % of program time: the crowding persists once the starting contacts
-//! are forgotten.
-//!
-//! A weakness seen on the way, and fixed: the sonar search latched onto a robot that stood
-//! still. The servo's anti-windup of the reference shifted the halted-robot runs chaotically,
-//! and with the first search (turn to one of the echoes near the nearest) the other robot then
-//! carried on in only 16/20 (seeds 3, 4, 8, 19); traced (`ASYNC_HALT=60 ASYNC_TRACE=1`), it
-//! found the halted robot by sonar, pushed it for 2-3 s, slid off (contact break), spun into
-//! nothing and searched again, for minutes (seed 3: the halted robot stood at a corner of the
-//! long face, 0.86 m from the searcher, the face behind and beside it at 1.1-2 m). The search
-//! is now its own circuit ([`seek`](mobot_circuits::seek), tests/seek.rs): it scans 24 bearings
-//! and turns to the nearest *extended* surface, passing over anything robot-sized standing in
-//! front of it; the halt experiment is 20/20 again with the anti-windup.
+//! Rerun: `cargo test -p mobot-circuits --test async_online -- --nocapture`. Why more robots are
+//! not faster here, and the changes tried against it, are in `docs/notes/circuits-history.md`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 
@@ -799,10 +643,9 @@ const SAME_WAY_DEG: f64 = 90.0;
 /// couch turns the same way, clockwise in every run and by at least `SAME_WAY_DEG` in at least
 /// 90 % of runs. Printed with their spread over the seeds, against the robot count: the rate,
 /// the [`Traffic`] that explains it, and the workspace (the couch centre's largest distance from
-/// its start, the area of the box it swept, and that distance per revolution turned). Neither
-/// is better with more robots than with two here (see the module docs): 3 and 4 robots turn it
-/// slower than 2 (2.86, 3.19, 2.27, 2.06°/s with 1-4 robots) and move it no less far (2.85,
-/// 2.75, 2.92, 3.04 m), so neither is asserted.
+/// its start, the area of the box it swept, and that distance per revolution turned). Of the
+/// rates only that two robots beat one is asserted; three and four do not beat two, and the
+/// workspace does not shrink with more robots (`EXPERIMENTS.md` has the figures).
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
@@ -851,12 +694,24 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             mean(runs.iter().map(|r| r.swept)),
             mean(runs.iter().map(per_rev)),
         );
-        // Every run turns the couch clockwise; nearly all by a quarter turn or more (with four
-        // robots crowding one couch a run can lose minutes to traffic: seed 9 turned 68°).
+        // Every run turns the couch clockwise; at least 90 % by a quarter turn or more (with
+        // four robots crowding one couch a run can lose minutes to traffic).
         for r in &runs {
             assert!(r.turned > 0.0, "{robots} robots, seed {}: {:?}", r.seed, r);
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
+        // Two robots turn it faster than one (asserted); three and four do not beat two, and
+        // no count needs less workspace than one alone: those are printed above, not claimed.
+        let faster = if robots == 2 {
+            assert!(
+                rate > rates[0],
+                "two robots turned the couch at {rate:.2}°/s, one alone at {:.2}°/s",
+                rates[0]
+            );
+            format!(", faster than one robot's {:.2}°/s", rates[0])
+        } else {
+            String::new()
+        };
         common::experiment(
             &format!(
                 "ASYNC-ONLINE with {robots} robot{}, {RATE_WINDOW} s",
@@ -864,10 +719,8 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             ),
             runs.len(),
             far,
-            &format!(
-                "turned ≥ {SAME_WAY_DEG}° clockwise; rate {rate:.2}°/s; couch centre at most {drift:.2} m from its start (mean)"
-            ),
-            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\" (here two robots beat one, three and four do not beat two), less workspace than one alone (not here)",
+            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; mean rate {rate:.2}°/s{faster}"),
+            "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\"",
         );
         println!(
             "ASYNC-ONLINE, {robots} robots: {far}/{} runs turned ≥ {SAME_WAY_DEG}° clockwise",
@@ -908,9 +761,7 @@ const CARRIES_ON_DEG: f64 = 90.0;
 /// axes) and it stands where it stopped, holding its position; robot 1 runs on alone. Asserted:
 /// in at least 95% of the runs the couch turns on clockwise by `CARRIES_ON_DEG` or more between
 /// `AFTER` and `HALT_LIMIT`. The halted robot is often near the couch when the other loses it,
-/// so this leans on the sonar search passing over a robot standing still (tests/seek.rs);
-/// measured 19/20 (mean 447°; seed 10 turned 31°: at the bound, so a change that loses one more
-/// run fails here), 20/20 with the held heading (at least 111°, mean 324°).
+/// so this leans on the sonar search passing over a robot standing still (tests/seek.rs).
 #[test]
 fn when_one_robot_stops_the_other_carries_on_turning() {
     let runs = over_seeds(0..20, |seed| {

@@ -5,9 +5,16 @@
 //! (633 mm); from a start 20-100 mm from the end of the face it ends by detecting that it passed
 //! the end (II): by sonar well before the distance limit, and by that limit on the same robot
 //! without sonar.
+//! The lever arm that grows is the clockwise moment arm, about the box's centre of friction, of
+//! a push at push-track's angle from where the robot touches the face (the box itself is too
+//! heavy to move, so the arm is computed from where the robot is, not seen in a turn).
 //!
-//! Measured (2026-12-12, seeds 0-19): (I) 20/20, moved 0.626-0.669 m; (II) 20/20 by sonar after
-//! 0.24-0.53 m of the 0.90 m limit, 20/20 at the limit without sonar.
+//! Asserted over seeds 0-19: (I) in every run the push-track ends in an impediment and the graze
+//! in recontact, the step within 15 % of the formula's and the arm longer; (II) at least 95 %
+//! pass the end by sonar 0.1 m or more before the limit, and every run without sonar at it.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test graze -- --nocapture`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 
@@ -134,6 +141,7 @@ fn an_impeded_push_track_grazes_on_to_a_longer_lever_arm() {
     let step = expected_step(&GrazeParams::default());
     let mut ok = 0;
     let seeds = 20;
+    let (mut arm_before, mut arm_after) = (0.0, 0.0);
     for seed in 0..seeds {
         let mut pick = Rng::new(seed ^ 0x62A2E);
         // Anywhere on the face with two steps of face ahead.
@@ -144,19 +152,33 @@ fn an_impeded_push_track_grazes_on_to_a_longer_lever_arm() {
             "from {:+.3} m: {:?} at {:+.3} m, then {:?} at {:+.3} m (moved {:.3} m along the face; step formula {:.3} m)",
             r.start, r.tracked, r.at_impediment, r.grazed, r.at_end, moved, step
         );
+        let (before, after) = (common::clockwise_arm(DEPTH, r.at_impediment),
+            common::clockwise_arm(DEPTH, r.at_end),
+        );
+        arm_before += before / seeds as f64;
+        arm_after += after / seeds as f64;
         if r.tracked == Some(Tracked::Impediment)
             && r.grazed == Some(Grazed::Recontact)
             && (moved - step).abs() < 0.15 * step
+            && after > before
         {
             ok += 1;
         }
     }
-    println!("graze (I): {ok}/{seeds} recontacted further along by the step ±15%");
+    println!(
+        "graze (I): {ok}/{seeds} recontacted further along by the step ±15%, with a longer clockwise arm about the centre of friction (mean {:.0} mm, was {:.0} mm)",
+        arm_after * 1e3,
+        arm_before * 1e3
+    );
     common::experiment(
         "graze after an impediment",
         seeds as usize,
         ok as usize,
-        &format!("recontact {step:.3} m further along (formula) ± 15 %"),
+        &format!(
+            "recontact {step:.3} m further along (formula) ± 15 %; clockwise lever arm about the centre of friction longer in every success (mean {:.0} mm, was {:.0} mm)",
+            arm_after * 1e3,
+            arm_before * 1e3
+        ),
         "section 5.2: graze ends on recontact with a longer lever arm",
     );
     assert_eq!(ok, seeds);

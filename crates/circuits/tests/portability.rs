@@ -4,49 +4,29 @@
 //! blade's end pair and every turn runs with a gentle forward press (see `align`'s module docs);
 //! push-track makes its turn to the pushing angle off the face (back off ; rotate ; approach) and
 //! pushes at no less than its leading end switch's bearing plus a margin, 39.9° instead of 35°
-//! (see `push_track`'s module docs).
+//! (see `push_track`'s module docs). Every run is seeded and deterministic.
 //!
-//! Measured (2026-12-12, seeds 0-19, deterministic):
-//!
-//! - align, final |θ| within atan(δ/w) = 2.98°: TOMMY 20/20, LILY 20/20, CAMEL 19/20 (the one
-//!   failure approached from −58.8° and gave up after every reacquire);
-//! - push-track, contact break at the face's left end with the box turned clockwise: TOMMY
-//!   20/20, LILY 20/20, CAMEL 20/20 (box turned 24-38° clockwise). Before the transformation
-//!   CAMEL managed 2/20 (its turn in place stalled against the box and it pushed straight on;
-//!   measured before mobot-sim's tread scrub held its heading against contact torques); with
-//!   the turn made off the face but at the ring's 35°, 18/20; at 39.9° but turning in place,
-//!   8/20.
-//! - ASYNC-ONLINE, two robots on the couch, seeds 0-9, 300 s
-//!   (`async_online_turns_the_couch_clockwise_on_two_camels_too`, about a minute and a half;
-//!   asserts at least 9/10 clockwise on each model and CAMEL's mean turn at least 0.2 of TOMMY's
-//!   with the report's held heading): two TOMMYs holding the heading (`retrack = 0`) 10/10 turned
-//!   it clockwise, mean 437° (1.46°/s; 260-574°), 0-5 spins per run finding nothing; with the
-//!   default, tracking the face, 10/10, mean 946° (3.15°/s). A blade cannot track the face: pushing
-//!   at an angle it touches with its end switch only, whose bearing is the same whatever the face's
-//!   angle, so CAMEL's runs are the held heading's either way (mean 141° before and after tracking
-//!   became the default), and against TOMMYs tracking the face two CAMELs turn it **0.15** as far.
-//!   Two CAMELs, with `push_track_sensing` making the blade's transformed turn, the search by touch
+//! - align (`align_runs_on_every_model`, seeds 0-19): an approach from up to ±60° off a heavy
+//!   box's normal; success is a final |θ| within the angle at which the pair it squares on can
+//!   both be closed (2.98°, atan(δ/w)). Asserted: at least 95 % on each model.
+//! - push-track (`push_track_runs_on_every_model`, seeds 0-19): from up to ±300 mm along a 20 kg
+//!   box's 1200 mm face; success is a contact break at the face's left end with the box turned
+//!   clockwise. Asserted: at least 95 % on each model.
+//! - ASYNC-ONLINE (`async_online_turns_the_couch_clockwise_on_two_camels_too`, seeds 0-9, 300 s):
+//!   tests/async_online.rs's couch with two TOMMYs holding the heading (`retrack = 0`), two
+//!   TOMMYs with the default (tracking the face) and two CAMELs. Asserted: on each, at least 9 of
+//!   10 runs turn the couch clockwise and at least 9 (TOMMY) or 6 (CAMEL) by a quarter turn or
+//!   more; two CAMELs turn it at least 0.2 as far as two TOMMYs holding the heading, on average.
+//!   A blade cannot track the face: pushing at an angle it touches with its end switch only,
+//!   whose bearing is the same whatever the face's angle, so CAMEL's runs are the held heading's
+//!   either way, and the ratio to TOMMYs tracking the face is printed, not asserted. On CAMEL the
+//!   protocol uses `push_track_sensing` for the blade's transformed turn, the search by touch
 //!   after a missed spin (`seek_toward` on a bus without sonar: `touch_search`, toward where the
-//!   robot last pushed) and graze's blade reading of a recontact (`graze::off_normal`): 10/10
-//!   clockwise, mean 141° (0.47°/s; 21-261°), 1-4 spins a run finding nothing: **0.32 of two
-//!   TOMMYs' turn holding the heading**. Without the search by touch 63°; without the graze reading
-//!   133° (its part is within the seed-to-seed spread); before both, 68° (0.16 of TOMMY's; 6-14
-//!   spins a run finding nothing). Still not comparable to TOMMY's. Of CAMEL's program time, 28%
-//!   goes to aligns that fail (`AsyncStep::Unaligned`): with the blade's end hanging past a corner
-//!   of the couch (a ring's rim still meets the face there, a blade's far end never does), or lost,
-//!   and align's reacquire approaches (1.5 m) take the robot further off, several metres in some
-//!   runs; 16% to searches by touch that miss and 10% to spins that miss, the couch having turned
-//!   on under the other robot since the last contact. A spin that sidestepped toward the face's
-//!   middle when only the blade's half away from the corner touched did worse (92°; the other way
-//!   round 115°), and so did a spin assuming the face had turned under the blade to 75° off the
-//!   normal, as it does under a ring (57°, with the sidestep; three runs turned the couch the wrong
-//!   way), and so did a blade's spin clearing 150 mm further (92°, three runs the wrong way) or 100
-//!   mm less (55°), and the search by touch aiming deeper (800 mm along the normal, 500 back: 123°)
-//!   or shallower (500, 300: 113°): none of them is here. With ten seeds the mean moves by a few
-//!   tens of degrees from one variant to the next, so only the search by touch stands clear of the
-//!   spread.
+//!   robot last pushed) and graze's blade reading of a recontact (`graze::off_normal`).
 //!
-//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`.
+//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`. What was tried for
+//! CAMEL, and what it measured, is in `docs/notes/circuits-history.md`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 
@@ -174,8 +154,8 @@ fn push_track_once(spec: &RobotSpec, seed: u64) -> (Option<Tracked>, f64, f64) {
 
 /// Push-track on every model with the same specification. CAMEL runs the transformed circuit
 /// (`push_track`'s module docs: the turn to the pushing angle made off the face, and the angle
-/// at least the leading end's bearing): before it, one corner dug in and 2/20 runs slid to the
-/// end.
+/// at least the leading end's bearing): without it, one corner dug in and the robot pushed
+/// straight on.
 #[test]
 fn push_track_runs_on_every_model() {
     let models = [RobotSpec::tommy(), RobotSpec::lily(), RobotSpec::camel()];
@@ -302,10 +282,13 @@ fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u3
     )
 }
 
+/// A turn that counts as reorienting the couch in 300 s, degrees.
+const QUARTER_TURN: f64 = 90.0;
+
 /// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene: the same
-/// protocol turns the couch clockwise on both models in at least 9 of 10 runs, and two CAMELs
-/// turn it at least a fifth as far as two TOMMYs on average with the report's held heading
-/// (before the blade's search by touch and its graze reading, 0.16; see the module docs). The
+/// protocol turns the couch clockwise on both models in at least 9 of 10 runs, by a quarter
+/// turn or more in at least 9 of 10 on TOMMY and 6 of 10 on CAMEL, and two CAMELs
+/// turn it at least a fifth as far as two TOMMYs on average with the report's held heading. The
 /// default tracks the face, which a blade cannot (see the module docs): against TOMMYs doing so
 /// the ratio is printed, not asserted.
 #[test]
@@ -342,6 +325,7 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
             );
         }
         let clockwise = runs.iter().filter(|(_, (t, _))| *t > 0.0).count();
+        let far = runs.iter().filter(|(_, (t, _))| *t >= QUARTER_TURN).count();
         let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / runs.len() as f64;
         println!(
             "ASYNC-ONLINE, two {}s{how}, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
@@ -355,9 +339,10 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
                 spec.model
             ),
             runs.len(),
-            clockwise,
+            far,
             &format!(
-                "turned the couch clockwise; mean {mean:.0}° ({:.2}°/s)",
+                "turned the couch ≥ {QUARTER_TURN}° clockwise (asserted: {} in 10; {clockwise}/10 clockwise at all); mean {mean:.0}° ({:.2}°/s)",
+                if spec.model == "CAMEL" { 6 } else { 9 },
                 mean / limit
             ),
             "section 7: the same protocol on every robot (CAMEL's push-track transformed for its blade)",
@@ -365,6 +350,11 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         assert!(
             clockwise >= 9,
             "ASYNC-ONLINE on two {}s{how} turned the couch clockwise in only {clockwise}/10 runs",
+            spec.model
+        );
+        assert!(
+            far >= if spec.model == "CAMEL" { 6 } else { 9 },
+            "ASYNC-ONLINE on two {}s{how} turned the couch {QUARTER_TURN}° in only {far}/10 runs",
             spec.model
         );
         means.push(mean);

@@ -4,29 +4,26 @@
 //! between two TOMMYs, the front one facing its leading face, seeded encoder noise.
 //!
 //! - **Different boxes** (`different_boxes_same_code`): along the 90° arc of tests/steer.rs
-//!   (2.5 m radius; 1 m straight after it), Pusher within ±50 mm of the middle, 20 seeds per box
-//!   (the standard 600 × 800 mm 20 kg box is tests/steer.rs's): small 450 × 600 mm 10 kg;
-//!   wide 600 × 1200 mm 25 kg with its
-//!   centre of friction 100 mm to the left; deep 900 × 800 mm 15 kg on μ_s = 0.4 with its centre
-//!   of friction at a seeded place within ±120 mm sideways and ±150 mm along. Success: the
-//!   Steerer reaches the path's end within 150 s with the box's faces within 10° of
-//!   perpendicular to the path. Measured: small 20/20 (final box heading 88.9°-93.1°), wide
-//!   20/20 (88.3°-92.9°), deep 20/20 (82.2°-87.1°: the deep box lags the Steerer most). Measured
-//!   once, not asserted: the wide box on μ_s = 0.5 (123 N of friction) succeeds in only 5/20, and
-//!   the deep box with a 1 m instead of 1.5 m straight after the arc in 14/20 (it has not
-//!   finished turning when the Steerer's path ends). The Pusher must push the floor friction plus
-//!   the Steerer's brake (40 N then; 50 N now) within its own 180 N limit; past that it stalls.
-//!   With the 50 N brake: small, wide and deep boxes 20/20 each.
-//! - **Back-and-fill** (`back_and_fill_by_role_trading`): a two-leg plan. Leg 0, steered by
-//!   the front robot A: forward, a left arc of 2 m radius through 45°. Leg 1, steered by the rear
-//!   robot B: backward (the system reverses), travel turning left through 45° more, so the box
-//!   keeps turning counter-clockwise, as a car's three-point turn does. Neither robot is told
-//!   when to trade: A trades at the end of its leg by its odometry, B when its stalled push is
-//!   answered by being pushed back. Success: each robot traded exactly once, B reached the end
-//!   of leg 1, the box moved back (against its leg-0 direction) by at least 1 m in leg 1 and
-//!   turned by 90° ± 15° in all, and both robots are still on the faces they began on.
-//!   Measured: 20/20; the box goes 2051-2080 mm forward, then 1816-2051 mm back, turning
-//!   81.6°-86.2° in all; each robot traded once, about 70 s a run.
+//!   (2.5 m radius; 1.5 m straight after it), Pusher within ±50 mm of the middle, 20 seeds per
+//!   box (the standard 600 × 800 mm 20 kg box is tests/steer.rs's): small 450 × 600 mm 10 kg;
+//!   wide 600 × 1200 mm 25 kg on μ_s = 0.4 with its centre of friction 100 mm to the left; deep
+//!   900 × 800 mm 15 kg on μ_s = 0.4 with its centre of friction at a seeded place within
+//!   ±120 mm sideways and ±150 mm along. Success: the Steerer reaches the path's end within
+//!   110 s with the box's faces within 10° of perpendicular to the path. Asserted: at most two
+//!   failures per box. The Pusher must push the floor friction plus the Steerer's brake (50 N)
+//!   within its own 180 N limit; past that it stalls.
+//! - **Back-and-fill** (`back_and_fill_by_role_trading`, 20 seeds): a two-leg plan. Leg 0,
+//!   steered by the front robot A: forward, a left arc of 2 m radius through 45°. Leg 1, steered
+//!   by the rear robot B: backward (the system reverses), travel turning left through 45° more,
+//!   so the box keeps turning counter-clockwise, as a car's three-point turn does. Neither robot
+//!   is told when to trade: A trades at the end of its leg by its odometry, B when its stalled
+//!   push is answered by being pushed back. Success: each robot traded exactly once, B reached
+//!   the end of leg 1, the box moved back (against its leg-0 direction) by at least 1 m in leg 1
+//!   and turned by 90° ± 15° in all, and both robots are still on the faces they began on.
+//!   Asserted: at most two failures, and seed 0 rerun in a fresh thread gives the same bits.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test pusher_steerer -- --nocapture`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 mod pusher_steerer_scene;

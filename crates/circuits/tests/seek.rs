@@ -7,10 +7,11 @@
 //! does measurably better than the first version of the search (one stop, one of the echoes
 //! within `spread` of the nearest at random: `scans` 1, no surface ever extended enough), which
 //! touches the standing robot in at least 5 (the weakness the halt experiment of
-//! tests/async_online.rs met) and the couch in at least 5 fewer runs. Measured 2026-12-12: the
-//! search 20/20 on the couch; the first version 10/20 on the couch, 9/20 on the robot, one
-//! nothing. A few seconds (`cargo test -p mobot-circuits --test seek -- --nocapture`;
-//! `SEEK_TRACE=1` prints where each seeker ended).
+//! tests/async_online.rs met) and the couch in at least 5 fewer runs.
+//!
+//! Rerun (a few seconds): `cargo test -p mobot-circuits --test seek -- --nocapture`;
+//! `SEEK_TRACE=1` prints where each seeker ended. It writes no `EXPERIMENTS.md` row: the counts
+//! are printed; earlier ones are in `docs/notes/circuits-history.md`.
 
 mod common;
 

@@ -1,10 +1,13 @@
 //! Spin (Figure 6b) in the loop of Figure 6a: push-track until the end of the face, spin around
-//! the corner onto the next face, push-track again. What is asserted: every spin after a contact
-//! break reacquires contact. What is printed: how far the box turned. (Measured 2026-12-12 over
-//! seeds 0-4 in 150 s: −209°, +84°, −225°, +90°, −224° (with align centring); in the two runs that turned it the
-//! other way, the spin put the robot on the short face near its right end, where sliding left
-//! pushes the box along and turns it counter-clockwise first. Turning one way for ever is
-//! ASYNC-ONLINE's job, with graze, and is not claimed here.)
+//! the corner onto the next face, push-track again, for 150 s on seeds 0-4. What is asserted:
+//! every spin after a contact break reacquires contact, and each run makes at least two. What
+//! is printed: how far the box turned, which may be either way (a spin can put the robot on the
+//! short face near its right end, where sliding left pushes the box along and turns it
+//! counter-clockwise first). Turning one way for ever is ASYNC-ONLINE's job, with graze, and is
+//! not claimed here.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test spin -- --nocapture`. It writes no
+//! `EXPERIMENTS.md` row; earlier turns are in `docs/notes/circuits-history.md`.
 
 mod common;
 

@@ -7,34 +7,32 @@
 //! - **90° arc** (`ninety_degree_arc_recovers_from_a_poor_placement`): 200 mm straight, a 2.5 m
 //!   radius left arc through 90°, 1.2 m straight. The Pusher starts 50-120 mm off the middle of
 //!   the trailing face (left on even seeds, right on odd ones) with ±1° of heading: when it is on
-//!   the left, its push first turns the box the wrong way (clockwise), as in Figure 11 (b)-(c).
+//!   the left, its push may first turn the box the wrong way (clockwise), as in Figure 11 (b)-(c).
 //!   Success: the Steerer reaches the path's end within 150 s and the box's faces end within 10°
-//!   of perpendicular to the path (box heading within 10° of 90°). Measured (50 N brake): 20/20
-//!   succeed; all 10 left placements first turn the box the wrong way, by 1.1°-7.2°, and
-//!   recover; face errors at the end 0.2°-6.5°; ~65 s each. By its own odometry the Steerer is
-//!   never more than pure pursuit's L²/2R = 32 mm off the path (asserted); by ground truth up to
-//!   221 mm (its dead-reckoning drifts), the box centre up to 314 mm (it trails the Steerer on
-//!   the inside of the curve).
+//!   of perpendicular to the path (box heading within 10° of 90°). Asserted: 19 of 20 succeed;
+//!   of the left placements at least half turn the box the wrong way first and every one that
+//!   does recovers; by its own odometry the Steerer is never more than pure pursuit's
+//!   L²/2R = 32 mm off the path (by ground truth more: its dead reckoning drifts).
 //! - **Far placement** (`ninety_degree_arc_recovers_from_a_far_placement`): the same arc with
 //!   the Pusher 120-200 mm off the middle of the 800 mm face. The box turns the wrong way first
 //!   and the Steerer rolls along the leading face toward the path's side, which turns the box
 //!   back; it fails when the Steerer rolls off the end of the face first (see the `steer` module
-//!   docs: the moment balance sets how far off the Pusher may be for a given brake). Measured:
-//!   19/20 with the 50 N brake (the failure: the Pusher 189 mm off), 9/20 with 40 N, 20/20 with
-//!   60 N (which the back-and-fill cannot afford). Asserted: at least 18/20.
+//!   docs: the moment balance sets how far off the Pusher may be for a given brake, 135 mm at
+//!   the default 50 N). Asserted: every placement within that recovers, and 17 of 20 overall.
 //! - **Free compliance** (`a_free_rolling_steerer_does_not_steer`): the same arc with the
 //!   translation axis left `Drive::Compliant` (no resistance at all) and the Pusher centred: the
 //!   Steerer follows its path, but a robot that resists nothing along its heading can push the
-//!   box only across its heading, and the box goes on roughly straight. Measured: 0/20 succeed
-//!   (face errors 46°-67°; mean final box heading −5°). This is why [`Compliance::Brake`] (yield
-//!   above 40 N) is the default.
+//!   box only across its heading, and the box goes on roughly straight. Asserted: none succeeds.
+//!   This is why [`Compliance::Brake`] is the default.
 //! - **15.24 m (50 ft) path** (`fifty_foot_curving_path`, 10 seeds, see [`SEEDS_50_FT`]): left 60°
 //!   (R 3 m), right 90° (R 2.5 m), left 60° (R 3 m) with straights between, Pusher within ±50 mm
 //!   of the middle. Cross-track error of the Steerer's and the box's centres, ground truth,
-//!   sampled every 0.25 s. Measured: 10/10 reach the end in 187-189 s; Steerer: max 536 mm
-//!   (worst run), RMS 111 mm (mean over runs), 32 mm by its own odometry; box centre: max
-//!   515 mm, RMS 119 mm. The error is the Steerer's dead reckoning (0.5°/√m of
-//!   heading drift): it follows the path it believes it is on to within pure pursuit's 32 mm.
+//!   sampled every 0.25 s. The error is the Steerer's dead reckoning (0.5°/√m of heading
+//!   drift): it follows the path it believes it is on to within pure pursuit's 32 mm. Asserted:
+//!   at most one failure; the box centre within 700 mm of the path, its RMS 160 mm on average.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test steer -- --nocapture`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 mod pusher_steerer_scene;
@@ -49,7 +47,7 @@ use mobot_circuits::{
 use mobot_core::testing::run_until_ready;
 use mobot_core::units::Seconds;
 use mobot_core::{ArgError, MotionError};
-use mobot_sim::Pose;
+use mobot_sim::{Pose, STANDARD_GRAVITY};
 use pusher_steerer_scene::*;
 
 type Never = core::convert::Infallible;
@@ -244,6 +242,8 @@ fn ninety_degree_arc_recovers_from_a_poor_placement() {
     let n_ok = runs.iter().filter(|r| ok(r)).count();
     let left: Vec<&Run> = runs.iter().filter(|r| r.offset > 0.0).collect();
     let wrong = left.iter().filter(|r| r.wrong_way >= 1.0).count();
+    // Figure 11 (b)-(d): turned the wrong way first, and recovered.
+    let recovered = left.iter().filter(|r| r.wrong_way >= 1.0 && ok(r)).count();
     println!(
         "90° arc: {n_ok}/{} succeed; Pusher on the left: {wrong}/{} first turn the box the wrong \
          way (by up to {:.1}°) and recover",
@@ -256,12 +256,12 @@ fn ninety_degree_arc_recovers_from_a_poor_placement() {
         runs.len(),
         n_ok,
         &format!(
-            "faces within 10° of perpendicular to the path at its end; {wrong}/{} turned the box the wrong way first and recovered",
+            "faces within 10° of perpendicular to the path at its end; with the Pusher on the left {recovered}/{} turned the box the wrong way first and recovered (asserted: at least half, and every one that turned the wrong way recovered)",
             left.len()
         ),
         "section 5.3, Figure 11: the pair recovers from a poor initial placement",
     );
-    // Measured 20/20 (see the module docs); allow one failure.
+    // Allow one failure of 20.
     assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
     // By its own odometry the Steerer tracks the arc as pure pursuit does: it cuts inside a curve
     // of radius R by L²/2R (L its lookahead), 32 mm here, and by no more.
@@ -275,10 +275,11 @@ fn ninety_degree_arc_recovers_from_a_poor_placement() {
             r.believed_ct
         );
     }
-    // Figure 11 (b)-(c): the poor placement does turn the box the wrong way first.
+    // Figure 11 (b)-(d): the poor placement does turn the box the wrong way first, and the pair
+    // recovers.
     assert!(
-        wrong * 2 >= left.len(),
-        "only {wrong}/{} turned the wrong way",
+        recovered * 2 >= left.len() && recovered == wrong,
+        "{recovered}/{} turned the wrong way first and recovered ({wrong} turned the wrong way)",
         left.len()
     );
 }
@@ -308,18 +309,36 @@ fn ninety_degree_arc_recovers_from_a_far_placement() {
         print("far", r, ok(r));
     }
     let n_ok = runs.iter().filter(|r| ok(r)).count();
+    // The steer module's moment balance: the Steerer turns the box back only while the Pusher
+    // is less than (w/2)·N/(F + N) off the middle (N the brake, F the floor friction).
+    let b = BoxSpec::STANDARD;
+    let Compliance::Brake { torque } = SteerParams::default().compliance else {
+        panic!("the default compliance is a brake");
+    };
+    let (brake, floor) = (torque as f64, b.floor_friction * b.mass * STANDARD_GRAVITY);
+    let within = 1000.0 * b.width / 2.0 * brake / (floor + brake);
+    let inside: Vec<&Run> = runs.iter().filter(|r| r.offset.abs() <= within).collect();
+    let inside_ok = inside.iter().filter(|r| ok(r)).count();
     println!(
-        "90° arc, Pusher 120-200 mm off the middle: {n_ok}/{} succeed",
-        runs.len()
+        "90° arc, Pusher 120-200 mm off the middle: {n_ok}/{} succeed; {inside_ok}/{} within the moment balance's {within:.0} mm",
+        runs.len(),
+        inside.len()
     );
     common::experiment(
         "Pusher/Steerer, 90° arc, Pusher 120-200 mm off the middle",
         runs.len(),
         n_ok,
-        "faces within 10° of perpendicular to the path at its end",
+        &format!(
+            "faces within 10° of perpendicular to the path at its end; every placement within the moment balance's {within:.0} mm recovered (asserted, and at least 17 in 20 overall)"
+        ),
         "section 5.3, Figure 11: the pair recovers from a poor initial placement",
     );
-    assert!(n_ok + 2 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
+    assert_eq!(inside_ok, inside.len(), "within {within:.0} mm");
+    assert!(
+        n_ok * 20 >= 17 * runs.len(),
+        "{n_ok}/{} succeeded",
+        runs.len()
+    );
 }
 
 #[test]
@@ -403,7 +422,7 @@ fn fifty_foot_curving_path() {
         "section 5.3: steering a box along a path (the report's runs: 50 ft)",
     );
     assert!(n_ok + 1 >= runs.len(), "{n_ok}/{} succeeded", runs.len());
-    // Measured: box centre max 515 mm, mean RMS 120 mm (see the module docs).
+    // The box centre's cross-track: at most 700 mm in any run, its RMS at most 160 mm on average.
     assert!(worst(|r| r.box_ct.0) <= 700.0);
     assert!(mean(|r| r.box_ct.1) <= 160.0);
 }

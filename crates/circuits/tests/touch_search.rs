@@ -7,11 +7,13 @@
 //!
 //! Asserted, over seeds 0-19: the search touches the couch in at least 18 of 20 runs, and in at
 //! least 5 more than what a CAMEL did before it (the sonar search reads nothing, and the
-//! protocol's next move, align's approach, drives straight on up to 1.5 m). Measured
-//! 2026-12-12: by touch 20/20, before 9/20. The couch stands still here; in the protocol it
-//! turns on under the other robot's pushes while the robot goes round, which is why the search
-//! aims well inside it. A few seconds (`cargo test -p mobot-circuits --test touch_search --
-//! --nocapture`).
+//! protocol's next move, align's approach, drives straight on up to 1.5 m). The couch stands
+//! still here; in the protocol it turns on under the other robot's pushes while the robot goes
+//! round, which is why the search aims well inside it.
+//!
+//! Rerun (a few seconds): `cargo test -p mobot-circuits --test touch_search -- --nocapture`. It
+//! writes no `EXPERIMENTS.md` row: the counts are printed; earlier ones are in
+//! `docs/notes/circuits-history.md`.
 
 mod common;
 

@@ -6,19 +6,12 @@
 //! lagging robot when the difference changes; 2Mθ reads the change of θ on its own bumpers and
 //! sends nothing.
 //!
-//! Measured (2026-12-12, seeds 0-19, deterministic): 2Mθ 17/20 succeed, the communicating pair
-//! 19/20 (on main with the exact floor stick, 14:10 UTC: 2Mθ 18/20, the pair 19/20; at 0f7fa5a
-//! with 2Mθ's 150 mm step, which the pair steps by too, and its carried departure: 2Mθ 19/20,
-//! the pair 19/20, 2Mθ's one failure seed 13 held at 6.3°). The pair's steps always come two by two (one robot decides, the other follows the
-//! step it hears of), 2 or 4 per run beyond the pair's window; its one failure ends square
-//! within 5.6° of the 5° bound (seed 13). 2Mθ's failures at 17/20: one run turns away (60°, |cof| =
-//! 227 mm, where the communicating pair steps twice and succeeds), one ends at 6.3°, one stalls
-//! after 10 steps. The pair sends 4-byte readings at 20 Hz each: ~49 kbit per 3 m run,
-//! ~1.2 kbit/s; 2Mθ sends nothing.
-//!
 //! What is asserted is what is robust: the communicating pair succeeds in at least 70 % of the
-//! runs and sends bits in every run, and 2Mθ sends none (it has no link). Both rates and the
-//! bits are printed.
+//! runs and sends bits in every run. 2Mθ is given no link at all, so that it sends nothing is
+//! how it is built, not something measured. Both rates and the bits are printed.
+//!
+//! Rerun: `cargo test -p mobot-circuits --test two_m_communicating -- --nocapture`.
+//! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
 
@@ -156,7 +149,7 @@ fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
         n,
         b,
         &format!(
-            "2Mθ's bounds; {} bits a run on average (2Mθ on the same seeds: {a}/{n}, 0 bits)",
+            "2Mθ's bounds; {} bits a run on average (2Mθ on the same seeds, which has no link: {a}/{n})",
             bits / n as u64
         ),
         "footnote 2: the robots could exchange sensed torques instead of using task dynamics",
@@ -169,5 +162,4 @@ fn exchanging_contact_advances_pushes_straight_and_costs_bits() {
         talking.iter().all(|r| r.bits > 0),
         "every communicating run sends bits"
     );
-    assert!(silent.iter().all(|r| r.bits == 0), "2Mθ has no link");
 }

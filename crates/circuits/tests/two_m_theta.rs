@@ -13,16 +13,10 @@
 //! sideways by at most 150 mm. The same seeds are run with two plain SPR robots (align ∥
 //! prim-push), which have no way to move along the face.
 //!
-//! Measured (80 seeds, deterministic; 2026-12-12, with the active first push of the module
-//! docs: the robots square to the face by bracketing their front pair's window, push 15 mm,
-//! read θ again at rest, and step if the box turned by more than 0.5°; then Figure 12's loop on
-//! the ring): 2Mθ **76/80** (95 %) succeed, SPR 42/80. Within the window (|cof| ≤ 128 mm) 2Mθ
-//! succeeds in 41/43 runs and SPR in 40/43; beyond it, out to the ±20 % edge, 2Mθ in 35/37 and
-//! SPR in 2/37. |heading change| median 1.36° (2Mθ) vs 3.66° (SPR), mean 2.59° vs 7.57°; mean
-//! |drift| 16 mm vs 321 mm. The four failures all hunted after the first push (seeds 7, 9, 18,
-//! 29: 5-18 steps; two turned the box away, 31° and 54°, two were short of 3 m at the time
-//! limit). Before the active first push (the ring alone): 71/80, SPR 42/80, five runs held at
-//! 5.3-6.9° after one step each.
+//! Three policies run on the same seeds: 2Mθ with the active first push (`fine = true`: the
+//! robots square to the face, push 15 mm, read θ again at rest and step if the box turned), 2Mθ
+//! with its defaults (`fine = false`: the ring alone), and SPR. The figures are in
+//! `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 //!
 //! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
 //! printed, then the summaries).
@@ -43,7 +37,10 @@ const SEEDS: u64 = 80;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Policy {
+    /// 2Mθ with the active first push (`fine = true`).
     TwoMTheta,
+    /// 2Mθ with its defaults (`fine = false`: the first reading of θ is the ring's).
+    TwoMThetaDefaults,
     Spr,
 }
 
@@ -54,12 +51,12 @@ fn run(seed: u64, policy: Policy) -> Run {
     for (id, _) in s.robots {
         let count = shifts.clone();
         match policy {
-            Policy::TwoMTheta => s
+            Policy::TwoMTheta | Policy::TwoMThetaDefaults => s
                 .run
                 .spawn(id, move |r| async move {
                     let p = TwoMThetaParams {
                         push: push_params(),
-                        fine: true,
+                        fine: policy == Policy::TwoMTheta,
                         ..TwoMThetaParams::default()
                     };
                     two_m_theta(&r, &p, |_| count.set(count.get() + 1)).await
@@ -121,10 +118,15 @@ fn summarise(name: &str, runs: &[Run]) -> Summary {
 
 #[test]
 fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
-    let [two, single]: [Vec<Run>; 2] = all_runs(&[Policy::TwoMTheta, Policy::Spr], SEEDS, run)
-        .try_into()
-        .unwrap();
+    let [two, defaults, single]: [Vec<Run>; 3] = all_runs(
+        &[Policy::TwoMTheta, Policy::TwoMThetaDefaults, Policy::Spr],
+        SEEDS,
+        run,
+    )
+    .try_into()
+    .unwrap();
     let a = summarise("2Mθ", &two);
+    let d = summarise("2Mθ with its defaults", &defaults);
     let b = summarise("SPR", &single);
     let n = two.len();
     // The pair's window: by moment balance two pushers d apart, each limited to F, hold the box
@@ -143,12 +145,22 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
     }
     let claim = "section 5.1, Figure 2: two robots push a box straight without communicating";
     common::experiment(
-        "2Mθ, 3 m push, centre of friction up to ±20 % of the face off",
+        "2Mθ with the active first push (fine = true), 3 m push, centre of friction up to ±20 % of the face off",
         n,
         a.ok,
         &format!(
             "|heading change| ≤ 5° and |drift| ≤ 150 mm; mean |drift| {:.0} mm, max |heading| {:.1}°",
             a.mean_drift, a.max_heading
+        ),
+        claim,
+    );
+    common::experiment(
+        "2Mθ with its defaults (fine = false) on the same scenes",
+        n,
+        d.ok,
+        &format!(
+            "the same bounds; mean |drift| {:.0} mm, max |heading| {:.1}° (asserted: at least SPR's successes + 10)",
+            d.mean_drift, d.max_heading
         ),
         claim,
     );
@@ -159,12 +171,15 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         &format!("the same bounds; mean |drift| {:.0} mm", b.mean_drift),
         "section 5.1: the protocol, not the push, keeps the box straight",
     );
-    // Measured (see the module docs): 2Mθ 76/80, SPR 42/80; beyond the window 35/37 vs 2/37;
-    // median |heading change| 1.36° vs 3.66°, mean 2.59° vs 7.57° (two 2Mθ runs turned away,
-    // 31° and 54°), mean |drift| 16 mm vs 321 mm. The bounds sit a few runs and about a third
-    // of each ratio below that.
+    // The bounds the rows of EXPERIMENTS.md state; the measured figures are in its rows.
     assert!(a.ok * 10 >= 9 * n, "2Mθ: {}/{n} succeeded", a.ok);
     assert!(a.ok >= b.ok + 20, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
+    assert!(
+        d.ok >= b.ok + 10,
+        "2Mθ with its defaults {} vs SPR {} successes",
+        d.ok,
+        b.ok
+    );
     let beyond: Vec<&Run> = two.iter().filter(|r| r.cof.abs() > w).collect();
     let beyond_ok = beyond.iter().filter(|r| r.ok()).count();
     assert!(

@@ -109,3 +109,15 @@ pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
 pub fn experiment(name: &str, trials: usize, successes: usize, figure: &str, claim: &str) {
     println!("EXPERIMENT\t{name}\t{trials}\t{successes}\t{figure}\t{claim}");
 }
+
+/// The lever arm that matters for turning a box at the origin (heading 0, centre of friction at
+/// its centre) with push-track: the clockwise moment arm about that centre of a push at
+/// push-track's angle γ to the normal of the face x = −depth/2, toward +y, by a TOMMY whose
+/// centre is `y` along the face, touching it. The robot's centre is then at
+/// x = −depth/2 − R·cos γ, and the arm of the line through it along (cos γ, sin γ) is
+/// −(x·sin γ − y·cos γ), metres (negative: the push turns the box counter-clockwise).
+pub fn clockwise_arm(depth: f64, y: f64) -> f64 {
+    let gamma = (mobot_circuits::PushTrackParams::default().angle as f64).to_radians();
+    let x = -depth / 2.0 - mobot_sim::ROBOT_DIAMETER / 2.0 * gamma.cos();
+    -(x * gamma.sin() - y * gamma.cos())
+}
