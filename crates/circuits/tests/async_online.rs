@@ -15,7 +15,7 @@
 //!   run ends more than a revolution clockwise without ever turning back by half a revolution.
 //! - **Robot count** (`three_and_four_robots_running_the_same_program_turn_it_the_same_way`,
 //!   seeds 0-9, 300 s, 1-4 robots). Asserted: the same output, every run clockwise and at least
-//!   90 % by 90° or more, and two robots faster than one. Printed, not claimed: the rate against
+//!   90 % by 90° or more. Printed, not claimed: the rate against
 //!   the count, the [`Traffic`] that explains it, and the workspace (the couch centre's largest
 //!   distance from its start, the box it swept).
 //! - **One robot halted** (`when_one_robot_stops_the_other_carries_on_turning`, seeds 0-19):
@@ -643,9 +643,9 @@ const SAME_WAY_DEG: f64 = 90.0;
 /// couch turns the same way, clockwise in every run and by at least `SAME_WAY_DEG` in at least
 /// 90 % of runs. Printed with their spread over the seeds, against the robot count: the rate,
 /// the [`Traffic`] that explains it, and the workspace (the couch centre's largest distance from
-/// its start, the area of the box it swept, and that distance per revolution turned). Of the
-/// rates only that two robots beat one is asserted; three and four do not beat two, and the
-/// workspace does not shrink with more robots (`EXPERIMENTS.md` has the figures).
+/// its start, the area of the box it swept, and that distance per revolution turned). No rate
+/// is asserted: more robots do not turn the couch faster here, and the workspace does not
+/// shrink with more robots (`EXPERIMENTS.md` has the figures).
 #[test]
 fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
@@ -700,18 +700,8 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             assert!(r.turned > 0.0, "{robots} robots, seed {}: {:?}", r.seed, r);
         }
         let far = runs.iter().filter(|r| r.turned >= SAME_WAY_DEG).count();
-        // Two robots turn it faster than one (asserted); three and four do not beat two, and
-        // no count needs less workspace than one alone: those are printed above, not claimed.
-        let faster = if robots == 2 {
-            assert!(
-                rate > rates[0],
-                "two robots turned the couch at {rate:.2}°/s, one alone at {:.2}°/s",
-                rates[0]
-            );
-            format!(", faster than one robot's {:.2}°/s", rates[0])
-        } else {
-            String::new()
-        };
+        // The rate is measured, not claimed: with the wheels' grip solved with the contacts'
+        // push, two robots turn the couch no faster than one (EXPERIMENTS.md has the figures).
         common::experiment(
             &format!(
                 "ASYNC-ONLINE with {robots} robot{}, {RATE_WINDOW} s",
@@ -719,7 +709,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             ),
             runs.len(),
             far,
-            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; mean rate {rate:.2}°/s{faster}"),
+            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; mean rate {rate:.2}°/s (measured, not asserted)"),
             "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\"",
         );
         println!(

@@ -5,7 +5,8 @@
 //! break at that end. Against an object it cannot move, the same circuit ends in an impediment.
 //!
 //! Asserted over seeds 0-19: every run ends in a contact break at the end its lever arm turns
-//! the box toward, the box turned that way.
+//! the box toward, the box turned that way; a start whose arm is within what align's bound
+//! (its ±2.98° off square) can change may end at either.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test push_track -- --nocapture`.
 //! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
@@ -13,7 +14,7 @@
 mod common;
 
 use mobot_circuits::{PushTrackParams, Rng, Tracked, push_track};
-use mobot_sim::{Pose, ROBOT_DIAMETER};
+use mobot_sim::{Pose, RING_SWITCHES, ROBOT_DIAMETER, ring_align_angle};
 
 const R: f64 = ROBOT_DIAMETER / 2.0;
 /// The box: 600 mm deep (x), 1200 mm face (y), its rear face at x = −0.3 m.
@@ -80,27 +81,38 @@ fn push_track_slides_to_the_end_of_the_face_and_turns_the_box_clockwise() {
     // turns the box clockwise and slides the robot to the face's left end (+y); from far enough
     // right the line passes the other side, and the box turns the other way, the robot sliding
     // to the right end (Mason's voting: the sense of rotation is the side of the push line).
-    let clockwise_start = |r: &Run| common::clockwise_arm(DEPTH, r.start) > 0.0;
+    // Align leaves the robot up to `bound` off square, which turns the push line about the
+    // contact by as much: where the arm is shorter than that can move it (the contact's
+    // distance from the centre of friction × sin bound), either sense is the arm's.
+    let spec = mobot_sim::RobotSpec::tommy();
+    let bound = ring_align_angle(R, RING_SWITCHES, spec.switches[0].travel);
+    let arm = |r: &Run| common::clockwise_arm(DEPTH, r.start);
+    let tied = |r: &Run| arm(r).abs() <= (DEPTH / 2.0).hypot(r.start) * bound.sin();
+    let at_left_end = |r: &Run| r.along > FACE / 2.0 - R && r.turned < -1.0;
+    let at_right_end = |r: &Run| r.along < -(FACE / 2.0 - R) && r.turned > 1.0;
     let as_the_arm_says = |r: &Run| {
-        let (end, turned) = if clockwise_start(r) {
-            (r.along > FACE / 2.0 - R, r.turned < -1.0)
+        let end = if tied(r) {
+            at_left_end(r) || at_right_end(r)
+        } else if arm(r) > 0.0 {
+            at_left_end(r)
         } else {
-            (r.along < -(FACE / 2.0 - R), r.turned > 1.0)
+            at_right_end(r)
         };
-        r.end == Some(Tracked::ContactBreak) && end && turned
+        r.end == Some(Tracked::ContactBreak) && end
     };
     let ok = runs.iter().filter(|r| as_the_arm_says(r)).count();
-    let clockwise = runs.iter().filter(|r| clockwise_start(r)).count();
+    let clockwise = runs.iter().filter(|r| !tied(r) && arm(r) > 0.0).count();
+    let ties = runs.iter().filter(|r| tied(r)).count();
     println!(
-        "push-track: {ok}/20 broke contact at the end the push's lever arm turns the box toward ({clockwise} clockwise)"
+        "push-track: {ok}/20 broke contact at the end the push's lever arm turns the box toward ({clockwise} clockwise, {ties} within align's bound of no arm)"
     );
     common::experiment(
         "push-track, 20 kg box, starts anywhere on a 1200 mm face",
         runs.len(),
         ok,
         &format!(
-            "contact break at an end, the box turned the way the push passes its centre of friction ({clockwise} clockwise to the left end, {} counter-clockwise to the right end)",
-            runs.len() - clockwise
+            "contact break at an end, the box turned the way the push passes its centre of friction ({clockwise} clockwise to the left end, {} counter-clockwise to the right end, {ties} either: within align's bound of no lever arm)",
+            runs.len() - clockwise - ties
         ),
         "section 5.2: push-track slides along the face, its lever arm growing, to a contact break",
     );

@@ -1017,8 +1017,14 @@ impl Check<'_> {
         let reach = match &raw.reach {
             Some(r) => {
                 let v = self.checked(r, |r| limits::position([r.0[0], r.0[1]]).map(|_| r.0))?;
-                if v[2] <= 0.0 {
-                    return self.fail(r.span(), "the tolerance (third value) must be positive");
+                if !(v[2].is_finite() && v[2] > 0.0) {
+                    return self.fail(
+                        r.span(),
+                        format!(
+                            "the tolerance (third value) must be a finite number above 0, got {}",
+                            v[2]
+                        ),
+                    );
                 }
                 Some(v)
             }
