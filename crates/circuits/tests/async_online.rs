@@ -709,7 +709,9 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
             ),
             runs.len(),
             far,
-            &format!("turned ≥ {SAME_WAY_DEG}° clockwise; mean rate {rate:.2}°/s (measured, not asserted)"),
+            &format!(
+                "turned ≥ {SAME_WAY_DEG}° clockwise; mean rate {rate:.2}°/s (measured, not asserted)"
+            ),
             "section 7: the same code on more robots, the same output, \"perhaps at a faster rate\"",
         );
         println!(

@@ -152,7 +152,8 @@ fn an_impeded_push_track_grazes_on_to_a_longer_lever_arm() {
             "from {:+.3} m: {:?} at {:+.3} m, then {:?} at {:+.3} m (moved {:.3} m along the face; step formula {:.3} m)",
             r.start, r.tracked, r.at_impediment, r.grazed, r.at_end, moved, step
         );
-        let (before, after) = (common::clockwise_arm(DEPTH, r.at_impediment),
+        let (before, after) = (
+            common::clockwise_arm(DEPTH, r.at_impediment),
             common::clockwise_arm(DEPTH, r.at_end),
         );
         arm_before += before / seeds as f64;

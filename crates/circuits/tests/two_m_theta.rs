@@ -152,7 +152,9 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         a.ok,
         &format!(
             "|heading change| ≤ 5° and |drift| ≤ 150 mm; mean |drift| {:.0} mm, max |heading| {:.1}°; beyond the pair's {w:.0} mm window {beyond_ok}/{} (asserted: 90 % overall, 75 % beyond the window, SPR's successes + 20)",
-            a.mean_drift, a.max_heading, beyond.len()
+            a.mean_drift,
+            a.max_heading,
+            beyond.len()
         ),
         claim,
     );
