@@ -23,6 +23,8 @@
 //!
 //! - [`spin`](mod@spin): `(spin)`, turning around the end of a face to reacquire contact (Figure 6b).
 //!
+//! - [`path`](mod@path): the Steerer's [`Path`], a polyline whose corners can be rounded to
+//!   arcs the pair can follow ([`Path::rounded`]);
 //! - [`steer`](mod@steer): `(steer)`, following a [`Path`] from the robot's own odometry with
 //!   its translation compliant (section 5.3, properties 4-6);
 //! - [`protocols::pusher_steerer`](mod@protocols::pusher_steerer): Protocol Pusher/Steerer
@@ -51,6 +53,7 @@ pub mod contact;
 pub mod graph;
 pub mod graze;
 pub mod link;
+pub mod path;
 pub mod prim_push;
 pub mod protocols;
 pub mod push_track;
@@ -67,6 +70,7 @@ pub use contact::{BumperLayout, Side, measure_theta};
 pub use graph::{Capability, CapabilitySet, CircuitGraph, Edge, Vertex, VertexKind};
 pub use graze::{GrazeParams, Grazed, graze};
 pub use link::{Link, MESSAGE_BITS, MESSAGE_BYTES, Message};
+pub use path::{ARC_STEP, CORNER_RADIUS, Located, MAX_PATH_POINTS, Path, PathError};
 pub use prim_push::{PushParams, prim_push};
 pub use protocols::{AsyncOnlineParams, AsyncStep, async_online, async_online_observed};
 pub use protocols::{
@@ -79,8 +83,5 @@ pub use rng::Rng;
 pub use seek::{SeekParams, seek};
 pub use spin::{SpinParams, spin};
 pub use spr::{spr, track_face};
-pub use steer::{
-    Compliance, Located, MAX_PATH_POINTS, Path, PathError, SteerParams, Steered, comply, hold,
-    steer,
-};
+pub use steer::{Compliance, SteerParams, Steered, comply, hold, steer};
 pub use touch_search::{LastContact, seek_by_touch, seek_toward};

@@ -63,7 +63,9 @@
 //!
 //! # The path and the robot's frame
 //!
-//! A [`Path`] is a polyline in millimetres in any fixed frame (a scenario's world frame).
+//! A [`Path`] is a polyline in millimetres in any fixed frame (a scenario's world frame). The
+//! pair follows bends of 2 m radius and more; give waypoints through [`Path::rounded`], which
+//! turns their corners into such arcs or says which corner it cannot.
 //! [`SteerParams::start`] is where the robot stood in that frame when its odometry read zero: the
 //! robot is told where it was placed, and dead-reckons from there. Everything else comes from its
 //! own encoders.
@@ -76,193 +78,7 @@ use mobot_core::units::{Degrees, Millimetres};
 use mobot_core::{ArgError, MotionError, OnExit, Problem, Robot};
 
 use crate::contact::wrap;
-
-/// Most points a [`Path`] holds.
-pub const MAX_PATH_POINTS: usize = 256;
-
-/// A path: a polyline of at least two points, millimetres, no alloc (fixed capacity).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Path {
-    points: [[f32; 2]; MAX_PATH_POINTS],
-    /// Arc length from the first point to each point, mm.
-    along: [f32; MAX_PATH_POINTS],
-    len: usize,
-}
-
-/// Why a list of points is not a [`Path`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PathError {
-    /// Fewer than two points.
-    TooFew {
-        /// How many were given.
-        len: usize,
-    },
-    /// More than [`MAX_PATH_POINTS`].
-    TooMany {
-        /// How many were given.
-        len: usize,
-    },
-    /// A coordinate is NaN or infinite.
-    NotFinite {
-        /// The point's index.
-        index: usize,
-    },
-    /// A point repeats the one before it (a segment of zero length has no direction).
-    Repeated {
-        /// The point's index.
-        index: usize,
-    },
-}
-
-impl core::fmt::Display for PathError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match *self {
-            PathError::TooFew { len } => write!(f, "a path needs at least 2 points, got {len}"),
-            PathError::TooMany { len } => {
-                write!(
-                    f,
-                    "a path holds at most {MAX_PATH_POINTS} points, got {len}"
-                )
-            }
-            PathError::NotFinite { index } => {
-                write!(f, "path point {index} has a NaN or infinite coordinate")
-            }
-            PathError::Repeated { index } => {
-                write!(f, "path point {index} repeats point {}", index - 1)
-            }
-        }
-    }
-}
-
-/// Where a point lies relative to a path.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Located {
-    /// The segment of the nearest point (its start point's index).
-    pub segment: usize,
-    /// Arc length of the nearest point from the path's start, mm.
-    pub along: f32,
-    /// Signed distance from the path, mm: positive to the left of its direction.
-    pub cross: f32,
-}
-
-impl Path {
-    /// A path through `points` (mm), in order.
-    pub fn new(points: &[[f32; 2]]) -> Result<Path, PathError> {
-        let len = points.len();
-        if len < 2 {
-            return Err(PathError::TooFew { len });
-        }
-        if len > MAX_PATH_POINTS {
-            return Err(PathError::TooMany { len });
-        }
-        let mut path = Path {
-            points: [[0.0; 2]; MAX_PATH_POINTS],
-            along: [0.0; MAX_PATH_POINTS],
-            len,
-        };
-        for (i, p) in points.iter().enumerate() {
-            if !(p[0].is_finite() && p[1].is_finite()) {
-                return Err(PathError::NotFinite { index: i });
-            }
-            path.points[i] = *p;
-            if i > 0 {
-                let d = dist(points[i - 1], *p);
-                if d <= 0.0 {
-                    return Err(PathError::Repeated { index: i });
-                }
-                path.along[i] = path.along[i - 1] + d;
-            }
-        }
-        Ok(path)
-    }
-
-    /// The points, mm.
-    pub fn points(&self) -> &[[f32; 2]] {
-        &self.points[..self.len]
-    }
-
-    /// Total length, mm.
-    pub fn length(&self) -> f32 {
-        self.along[self.len - 1]
-    }
-
-    /// The same points in the opposite order.
-    pub fn reversed(&self) -> Path {
-        let mut pts = [[0.0; 2]; MAX_PATH_POINTS];
-        for (i, p) in self.points().iter().rev().enumerate() {
-            pts[i] = *p;
-        }
-        // Same points, so the checks that made `self` pass again.
-        Path::new(&pts[..self.len]).unwrap_or(*self)
-    }
-
-    /// The point at arc length `s` (mm); before the start and past the end the first and last
-    /// segments are extended straight on.
-    pub fn point_at(&self, s: f32) -> [f32; 2] {
-        let mut i = 0;
-        while i + 2 < self.len && self.along[i + 1] < s {
-            i += 1;
-        }
-        let (a, b) = (self.points[i], self.points[i + 1]);
-        let t = (s - self.along[i]) / (self.along[i + 1] - self.along[i]);
-        [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
-    }
-
-    /// The direction of the path at arc length `s`, degrees.
-    pub fn direction_at(&self, s: f32) -> f32 {
-        let mut i = 0;
-        while i + 2 < self.len && self.along[i + 1] < s {
-            i += 1;
-        }
-        let (a, b) = (self.points[i], self.points[i + 1]);
-        libm::atan2f(b[1] - a[1], b[0] - a[0]).to_degrees()
-    }
-
-    /// The nearest point of the path to `p`, searching every segment.
-    pub fn locate(&self, p: [f32; 2]) -> Located {
-        self.locate_from(p, 0, self.len)
-    }
-
-    /// The nearest point of segments `from .. from + window` (so that progress along a path that
-    /// comes back near itself does not jump).
-    pub fn locate_from(&self, p: [f32; 2], from: usize, window: usize) -> Located {
-        let first = from.min(self.len - 2);
-        let last = (first + window.max(1)).min(self.len - 1);
-        let mut best = Located {
-            segment: first,
-            along: self.along[first],
-            cross: 0.0,
-        };
-        let mut best_d = f32::INFINITY;
-        for i in first..last {
-            let (a, b) = (self.points[i], self.points[i + 1]);
-            let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
-            let l = self.along[i + 1] - self.along[i];
-            let (dx, dy) = (p[0] - a[0], p[1] - a[1]);
-            let mut t = (dx * ux + dy * uy) / (l * l);
-            // Past the ends of the path, measure from the extended end segments.
-            let lo = if i == 0 { f32::NEG_INFINITY } else { 0.0 };
-            let hi = if i + 2 == self.len {
-                f32::INFINITY
-            } else {
-                1.0
-            };
-            t = t.clamp(lo, hi);
-            let (qx, qy) = (a[0] + t * ux, a[1] + t * uy);
-            let d = libm::hypotf(p[0] - qx, p[1] - qy);
-            if d < best_d {
-                best_d = d;
-                let side = ux * dy - uy * dx;
-                best = Located {
-                    segment: i,
-                    along: self.along[i] + t * l,
-                    cross: if side >= 0.0 { d } else { -d },
-                };
-            }
-        }
-        best
-    }
-}
+pub use crate::path::{Located, MAX_PATH_POINTS, Path, PathError};
 
 /// `value`, if finite.
 pub(crate) fn finite(name: &'static str, value: f32) -> Result<f32, ArgError> {
@@ -301,10 +117,6 @@ pub(crate) fn at_least_zero(name: &'static str, value: f32) -> Result<f32, ArgEr
             value,
         })
     }
-}
-
-fn dist(a: [f32; 2], b: [f32; 2]) -> f32 {
-    libm::hypotf(b[0] - a[0], b[1] - a[1])
 }
 
 /// How the translation axis is left while steering.

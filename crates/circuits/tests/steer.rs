@@ -41,8 +41,8 @@ use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{
-    Compliance, Path, PathError, PusherParams, PusherSteererParams, Rng, Role, SteerParams, pusher,
-    pusher_steerer, steer, steerer,
+    CORNER_RADIUS, Compliance, Path, PathError, PusherParams, PusherSteererParams, Rng, Role,
+    SteerParams, pusher, pusher_steerer, steer, steerer,
 };
 use mobot_core::testing::run_until_ready;
 use mobot_core::units::Seconds;
@@ -425,6 +425,162 @@ fn fifty_foot_curving_path() {
     // The box centre's cross-track: at most 700 mm in any run, its RMS at most 160 mm on average.
     assert!(worst(|r| r.box_ct.0) <= 700.0);
     assert!(mean(|r| r.box_ct.1) <= 160.0);
+}
+
+/// Seeds of the S of waypoints.
+const SEEDS_S: u64 = 10;
+
+/// An S given as a user gives it, four waypoints for the front robot's centre from `x0` mm:
+/// 2 m straight, a 34° left corner, 2.5 m, a 34° right corner, 2.5 m.
+fn s_of_waypoints(x0: f64) -> Vec<[f32; 2]> {
+    let turn = 34f64.to_radians();
+    let p1 = [x0 + 2000.0, 0.0];
+    let p2 = [p1[0] + 2500.0 * turn.cos(), 2500.0 * turn.sin()];
+    let p3 = [p2[0] + 2500.0, p2[1]];
+    [[x0, 0.0], p1, p2, p3]
+        .iter()
+        .map(|p| [p[0] as f32, p[1] as f32])
+        .collect()
+}
+
+#[test]
+fn an_s_of_waypoints_is_followed_with_its_corners_rounded() {
+    // Even jobs follow the rounded path, odd ones the same seed's waypoints as drawn.
+    let runs = in_parallel(2 * SEEDS_S, |i| {
+        let (seed, b) = (i / 2, BoxSpec::STANDARD);
+        let waypoints = s_of_waypoints(front_x(b));
+        let path = if i % 2 == 0 {
+            Path::rounded(&waypoints, CORNER_RADIUS).unwrap()
+        } else {
+            Path::new(&waypoints).unwrap()
+        };
+        let offset = Rng::new(seed ^ 0x5_C0A7).uniform(-0.05, 0.05) as f64;
+        let brake = SteerParams::default().compliance;
+        run_path(seed, b, offset, brake, path, 200.0)
+    });
+    let ok = |r: &Run| r.finished && r.face_error() <= 10.0 && r.box_ct.0 <= 400.0;
+    let with: Vec<&Run> = runs.iter().step_by(2).collect();
+    let without: Vec<&Run> = runs.iter().skip(1).step_by(2).collect();
+    for r in &with {
+        print("S rounded", r, ok(r));
+    }
+    for r in &without {
+        print("S as drawn", r, ok(r));
+    }
+    let n_ok = with.iter().filter(|r| ok(r)).count();
+    let n_drawn = without.iter().filter(|r| ok(r)).count();
+    let worst = with.iter().map(|r| r.box_ct.0).fold(0.0, f64::max);
+    println!(
+        "S of waypoints: rounded to {CORNER_RADIUS} mm {n_ok}/{} succeed (box centre max {worst:.0} \
+         mm off the path); as drawn {n_drawn}/{}",
+        with.len(),
+        without.len()
+    );
+    common::experiment(
+        "Pusher/Steerer, an S of four waypoints (34° corners both ways, 7 m), corners rounded to 2 m",
+        with.len(),
+        n_ok,
+        &format!(
+            "box centre within 400 mm of the path (max {worst:.0} mm), faces within 10° at the end; the same waypoints unrounded: {n_drawn}/{} (measured, not asserted)",
+            without.len()
+        ),
+        "section 5.3: steering a box along a path",
+    );
+    assert!(n_ok + 1 >= with.len(), "{n_ok}/{} succeeded", with.len());
+}
+
+/// Draws of the S family.
+const FAMILY_DRAWS: u64 = 40;
+
+/// A box from the report's envelope, drawn from `g`: 0.4-1.2 m deep, faces 0.5-1.83 m (six robot
+/// diameters), 10-30 kg (twice TOMMY), μ_s 0.3-0.5 but at most the 130 N of floor friction the
+/// default brake leaves the Pusher room for (see the `steer` module docs), centre of friction up
+/// to 20 % of the depth and of the face off the middle.
+fn envelope_box(g: &mut Rng) -> BoxSpec {
+    let mut u = |a: f64, b: f64| g.uniform(a as f32, b as f32) as f64;
+    let (depth, width, mass) = (u(0.4, 1.2), u(0.5, 1.83), u(10.0, 30.0));
+    let floor_friction = u(0.3, 0.5).min(130.0 / (mass * STANDARD_GRAVITY));
+    let cof = [u(-0.2, 0.2) * depth, u(-0.2, 0.2) * width];
+    BoxSpec {
+        depth,
+        width,
+        mass,
+        floor_friction,
+        cof,
+    }
+}
+
+/// An S of four waypoints drawn from `g` for a front robot starting at `x0` mm: 1-2 m
+/// straight, a corner of 15-40° (left on even draws), 2-3 m, the opposite corner, 1.5-2.5 m.
+fn random_s(g: &mut Rng, x0: f64, left: bool) -> Vec<[f32; 2]> {
+    let mut u = |a: f64, b: f64| g.uniform(a as f32, b as f32) as f64;
+    let (first, turn, leg, last) = (
+        u(1000.0, 2000.0),
+        u(15.0, 40.0).to_radians() * if left { 1.0 } else { -1.0 },
+        u(2000.0, 3000.0),
+        u(1500.0, 2500.0),
+    );
+    let p1 = [x0 + first, 0.0];
+    let p2 = [p1[0] + leg * turn.cos(), leg * turn.sin()];
+    let p3 = [p2[0] + last, p2[1]];
+    [[x0, 0.0], p1, p2, p3]
+        .iter()
+        .map(|p| [p[0] as f32, p[1] as f32])
+        .collect()
+}
+
+#[test]
+fn random_s_paths_with_boxes_from_the_envelope() {
+    let runs = in_parallel(FAMILY_DRAWS, |seed| {
+        let mut g = Rng::new(seed ^ 0xFA_3117);
+        let b = envelope_box(&mut g);
+        let path = Path::rounded(&random_s(&mut g, front_x(b), seed % 2 == 0), CORNER_RADIUS);
+        let path = path.unwrap();
+        let offset = g.uniform(-0.05, 0.05) as f64;
+        let brake = SteerParams::default().compliance;
+        // 50 mm/s on average, and 40 s to spare.
+        let limit = 40.0 + path.length() as f64 / 50.0;
+        (b, run_path(seed, b, offset, brake, path, limit))
+    });
+    let stalled = |r: &Run| !r.finished;
+    let strayed = |r: &Run| r.box_ct.0 > 400.0;
+    let turned = |r: &Run| r.face_error() > 10.0;
+    let ok = |r: &Run| !stalled(r) && !strayed(r) && !turned(r);
+    for (b, r) in &runs {
+        println!(
+            "S family box {:.2} × {:.2} m, {:.0} kg, {:.0} N of floor friction, centre of friction \
+             ({:+.0}, {:+.0}) mm",
+            b.depth,
+            b.width,
+            b.mass,
+            b.floor_friction * b.mass * STANDARD_GRAVITY,
+            b.cof[0] * 1000.0,
+            b.cof[1] * 1000.0
+        );
+        print("S family", r, ok(r));
+    }
+    let count = |f: &dyn Fn(&Run) -> bool| runs.iter().filter(|(_, r)| f(r)).count();
+    let n_ok = count(&ok);
+    let kinds = format!(
+        "failures: {} stalled (the Steerer short of the path's end), {} strayed (box centre more \
+         than 400 mm off the path), {} turned (faces more than 10° off at the end)",
+        count(&stalled),
+        count(&|r: &Run| !stalled(r) && strayed(r)),
+        count(&|r: &Run| !stalled(r) && !strayed(r) && turned(r)),
+    );
+    println!("S family: {n_ok}/{} succeed; {kinds}", runs.len());
+    common::experiment(
+        "Pusher/Steerer, random S of waypoints (15-40° corners rounded to 2 m), boxes from the envelope (up to 1.83 m faces, 30 kg, 130 N, centre of friction 20 % off)",
+        runs.len(),
+        n_ok,
+        &format!("{kinds} (asserted: 80 %)"),
+        "section 5.3: steering a box along a path",
+    );
+    assert!(
+        n_ok * 5 >= runs.len() * 4,
+        "{n_ok}/{} succeeded",
+        runs.len()
+    );
 }
 
 #[test]

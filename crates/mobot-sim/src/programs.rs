@@ -20,9 +20,9 @@
 use core::fmt;
 
 use mobot_circuits::{
-    AlignParams, Aligned, AsyncOnlineParams, Path, PushParams, PushTrackParams, PusherParams,
-    PusherSteererParams, Rng, Role, Slide, SteerParams, TwoMThetaParams, align, async_online,
-    prim_push, push_track, pusher, pusher_steerer, steerer, two_m_theta,
+    AlignParams, Aligned, AsyncOnlineParams, CORNER_RADIUS, Path, PushParams, PushTrackParams,
+    PusherParams, PusherSteererParams, Rng, Role, Slide, SteerParams, TwoMThetaParams, align,
+    async_online, prim_push, push_track, pusher, pusher_steerer, steerer, two_m_theta,
 };
 use mobot_core::MotionStatus;
 use mobot_core::bus::Pose as CorePose;
@@ -35,7 +35,8 @@ use crate::scenario::{Params, Program, RobotEntry, RoleEntry, SlideEntry};
 /// Why a program could not be started.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ProgramError {
-    /// The Steerer's path is not one it can follow (too many points, a repeated point).
+    /// The Steerer's path is not one it can follow (too many points, a repeated point, a corner
+    /// too sharp to round).
     Path(String),
     /// The runner refused (no such robot).
     Sim(SimError),
@@ -171,7 +172,13 @@ pub fn spawn(
                 .plan
                 .iter()
                 .flatten()
-                .map(|leg| path_of(leg))
+                .enumerate()
+                .map(|(i, leg)| {
+                    path_of(leg).map_err(|e| match e {
+                        ProgramError::Path(why) => ProgramError::Path(format!("leg {i}: {why}")),
+                        other => other,
+                    })
+                })
                 .collect::<Result<Vec<Path>, _>>()?;
             let first = match p.role {
                 Some(RoleEntry::Steerer) => Role::Steerer,
@@ -191,10 +198,11 @@ pub fn spawn(
     }
 }
 
-/// A path the Steerer can follow, from a scenario's millimetres.
+/// A path the Steerer can follow, from a scenario's millimetres: its corners rounded to arcs of
+/// [`CORNER_RADIUS`].
 fn path_of(points: &[[f64; 2]]) -> Result<Path, ProgramError> {
     let points: Vec<[f32; 2]> = points.iter().map(|q| [q[0] as f32, q[1] as f32]).collect();
-    Path::new(&points).map_err(|e| ProgramError::Path(e.to_string()))
+    Path::rounded(&points, CORNER_RADIUS).map_err(|e| ProgramError::Path(e.to_string()))
 }
 
 /// The steer settings of a robot: it is told where it was placed, and dead-reckons from there.

@@ -68,10 +68,12 @@ pub struct RobotEntry {
     pub pose: PoseMm,
     /// Program.
     pub program: Program,
-    /// The Steerer's path, mm.
+    /// The Steerer's path, mm; its corners are rounded to 2 m arcs when the program is built
+    /// (`mobot_circuits::Path::rounded`), and a corner too sharp for that is an error naming
+    /// the point.
     pub path: Option<Vec<[f64; 2]>>,
     /// The legs of a Pusher/Steerer plan (`pusher-steerer`), each a path for the centre of the
-    /// robot that steers it, mm.
+    /// robot that steers it, mm, rounded as `path` is.
     pub plan: Option<Vec<Vec<[f64; 2]>>>,
     /// Its program's other parameters (`[robot.params]`), each checked to belong to the program.
     pub params: Params,

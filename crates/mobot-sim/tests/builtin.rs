@@ -5,6 +5,7 @@
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use mobot_circuits::{CORNER_RADIUS, Path};
 use mobot_sim::builtin::{builtin, builtins};
 use mobot_sim::programs;
 use mobot_sim::scenario;
@@ -59,6 +60,29 @@ fn every_builtin_is_a_valid_scenario_with_a_goal() {
         assert!(builtin(b.name) == Some(b));
     }
     assert!(builtin("no-such-scenario").is_none());
+}
+
+#[test]
+fn the_builtins_paths_are_drawn_smooth_so_rounding_leaves_them_as_drawn() {
+    let mut paths = 0;
+    for b in builtins() {
+        let s = scenario::parse(b.name, b.toml).unwrap();
+        for r in &s.robots {
+            for points in r.path.iter().chain(r.plan.iter().flatten()) {
+                let points: Vec<[f32; 2]> =
+                    points.iter().map(|p| [p[0] as f32, p[1] as f32]).collect();
+                assert_eq!(
+                    Path::rounded(&points, CORNER_RADIUS),
+                    Path::new(&points),
+                    "{}: {}'s path",
+                    b.name,
+                    r.name
+                );
+                paths += 1;
+            }
+        }
+    }
+    assert!(paths >= 3, "{paths} paths");
 }
 
 #[test]

@@ -379,6 +379,32 @@ fn bad_params_and_unavailable_programs_name_file_line_and_key() {
         "{e}"
     );
     assert!(e.message.contains("repeats"), "{e}");
+
+    // Waypoints are rounded to arcs the pair can follow; a corner too sharp for its segments is
+    // an error naming the point.
+    let steerer = |path: &str| {
+        world("turned = 1").replace(
+            "pose = [-4000.0, 0.0, 0.0]\n",
+            &format!(
+                "pose = [-4000.0, 0.0, 0.0]\nprogram = \"steerer\"\n[robot.params]\npath = {path}\n"
+            ),
+        )
+    };
+    Session::from_text(
+        "corner.toml",
+        &steerer("[[0, 0], [3000, 0], [3000, 3000]]"),
+        None,
+    )
+    .unwrap();
+    let e = Session::from_text(
+        "sharp.toml",
+        &steerer("[[0, 0], [3000, 0], [3000, 300]]"),
+        None,
+    )
+    .err()
+    .unwrap();
+    assert_eq!(e.key, "robot[0].params.path", "{e}");
+    assert!(e.message.contains("path point 1 turns 90°"), "{e}");
     assert!(programs::available().contains(&Program::Steerer));
 }
 
@@ -396,6 +422,14 @@ fn pusher_steerer_needs_a_role_and_a_plan_and_only_it_takes_them() {
     let ok = robot("pusher-steerer", &format!("role = \"steerer\"\n{plan}"));
     let s = Session::from_text("ps.toml", &ok, None).unwrap();
     assert_eq!(s.scenario().robots[0].plan.as_ref().map(Vec::len), Some(2));
+    // A leg's corner too sharp to round names the leg and the point.
+    let sharp = robot(
+        "pusher-steerer",
+        "role = \"steerer\"\nplan = [[[0, 0], [1000, 0]], [[1000, 0], [0, 0], [0, -200]]]",
+    );
+    let e = Session::from_text("ps.toml", &sharp, None).err().unwrap();
+    assert_eq!(e.key, "robot[0].params.plan", "{e}");
+    assert!(e.message.contains("leg 1: path point 1 turns"), "{e}");
 
     let text = robot("pusher-steerer", plan);
     let e = Session::from_text("ps.toml", &text, None).err().unwrap();
