@@ -30,6 +30,15 @@
 //!   sampled every 0.25 s. The error is the Steerer's dead reckoning (0.5°/√m of heading
 //!   drift): it follows the path it believes it is on to within pure pursuit's 32 mm. Asserted:
 //!   at most one failure; the box centre within 700 mm of the path, its RMS 160 mm on average.
+//! - **An S of waypoints** (`an_s_of_waypoints_is_followed_with_its_corners_rounded`, 10
+//!   seeds): four waypoints, corners of 34° left then right, 7 m, through [`Path::rounded`] at
+//!   the 2 m [`CORNER_RADIUS`]; the same waypoints unrounded are run beside it and printed.
+//!   Success: the path's end within 200 s, the box centre within 400 mm of the path, the faces
+//!   within 10°. Asserted: at most one failure.
+//! - **Random S family** (`random_s_paths_with_boxes_from_the_envelope`, 40 draws): an S of
+//!   waypoints with corners of 15-40° each way, and a box from the report's envelope (see
+//!   [`envelope_box`]), the same success. Failures are counted by kind (stalled, strayed,
+//!   turned). Asserted: 90 % succeed.
 //!
 //! Rerun: `cargo test -p mobot-circuits --test steer -- --nocapture`.
 //! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
@@ -573,7 +582,7 @@ fn random_s_paths_with_boxes_from_the_envelope() {
         "Pusher/Steerer, random S of waypoints (15-40° corners rounded to 2 m), boxes from the envelope (up to 1.83 m faces, 30 kg, 130 N, centre of friction 20 % off)",
         runs.len(),
         n_ok,
-        &format!("{kinds} (asserted: 80 %)"),
+        &format!("{kinds} (asserted: 90 %)"),
         "section 5.3: steering a box along a path",
     );
     assert!(

@@ -95,7 +95,7 @@ use crate::spr::track_face;
 use crate::steer::{Path, SteerParams, Steered, at_least_zero, comply, hold, positive, steer};
 
 /// The settings of the Pusher.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PusherParams {
     /// The push (its `'torque` is the Pusher's force limit).
     pub push: PushParams,
@@ -103,6 +103,23 @@ pub struct PusherParams {
     pub align: AlignParams,
     /// Seed of align's random reacquire.
     pub seed: u64,
+}
+
+impl Default for PusherParams {
+    /// [`PushParams::default`] but accelerating at 100 mm/s², and align's defaults. The Pusher
+    /// pushes the floor friction and the Steerer's brake: near its force limit, a push that
+    /// accelerates at prim-push's 300 mm/s² saturates the servo before it is up to speed, the
+    /// stall detector ends it, and the push made again stalls again, so a heavy object crawls.
+    fn default() -> Self {
+        PusherParams {
+            push: PushParams {
+                accel: 100.0,
+                ..PushParams::default()
+            },
+            align: AlignParams::default(),
+            seed: 0,
+        }
+    }
 }
 
 /// The Pusher (properties 1-3), for ever: `(align)` onto the face ahead, then `(align) ∥
