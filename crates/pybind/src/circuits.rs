@@ -37,6 +37,8 @@ pub(crate) struct CircuitReq {
     pub(crate) robot: usize,
     pub(crate) name: String,
     pub(crate) path: Option<Vec<[f32; 2]>>,
+    /// Round the path's corners to arcs of this radius, mm (`mobot.protocols.steerer`).
+    pub(crate) corner_radius: Option<f32>,
     pub(crate) slid: Slide,
     pub(crate) from_normal: f32,
     /// Its settings, from the call's keywords (checked there).
@@ -82,12 +84,21 @@ pub(crate) fn check_name(py: Python<'_>, name: &str) -> PyResult<()> {
     Ok(())
 }
 
-/// Checks a request at the call (before anything runs).
-pub(crate) fn check(py: Python<'_>, req: &CircuitReq) -> PyResult<()> {
+/// Checks a request at the call (before anything runs), rounding its path's corners if asked.
+pub(crate) fn check(py: Python<'_>, req: &mut CircuitReq) -> PyResult<()> {
     check_name(py, &req.name)?;
     if req.name == "steer" {
         let pts = req.path.as_deref().unwrap_or(&[]);
-        Path::new(pts).map_err(|e| invalid(py, "path", format!("{e:?}")))?;
+        let path = match req.corner_radius {
+            Some(radius) => Path::rounded(pts, radius),
+            None => Path::new(pts),
+        };
+        let key = match path {
+            Err(mobot_circuits::PathError::BadRadius) => "corner_radius",
+            _ => "path",
+        };
+        let path = path.map_err(|e| invalid(py, key, e.to_string()))?;
+        req.path = Some(path.points().to_vec());
     }
     Ok(())
 }

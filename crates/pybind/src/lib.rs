@@ -62,5 +62,6 @@ fn _mobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(_derive_seed, m)?)?;
     m.add_function(wrap_pyfunction!(_check_params, m)?)?;
+    m.add("CORNER_RADIUS", f64::from(mobot_circuits::CORNER_RADIUS))?;
     Ok(())
 }

@@ -447,12 +447,14 @@ impl Robot {
     /// Runs one of the report's circuits or protocols from Rust on this robot (what
     /// `mobot.circuits` and `mobot.protocols` call): blocks until it ends (the protocols never
     /// do) and returns its outcome.
-    #[pyo3(signature = (name, *, path = None, slid = "left", from_normal = 0.0, params = None))]
+    #[pyo3(signature = (name, *, path = None, corner_radius = None, slid = "left", from_normal = 0.0, params = None))]
+    #[allow(clippy::too_many_arguments)]
     fn _circuit(
         &self,
         py: Python<'_>,
         name: String,
         path: Option<Vec<(f32, f32)>>,
+        corner_radius: Option<f32>,
         slid: &str,
         from_normal: f32,
         params: Option<Bound<'_, PyDict>>,
@@ -471,15 +473,16 @@ impl Robot {
         check_finite(py, "from_normal", f64::from(from_normal))?;
         crate::circuits::check_name(py, &name)?;
         let params = crate::params::parse(py, &name, params.as_ref())?;
-        let req = crate::circuits::CircuitReq {
+        let mut req = crate::circuits::CircuitReq {
             robot: self.index,
             name,
             path: path.map(|p| p.into_iter().map(|(x, y)| [x, y]).collect()),
+            corner_radius,
             slid,
             from_normal,
             params,
         };
-        crate::circuits::check(py, &req)?;
+        crate::circuits::check(py, &mut req)?;
         if self.h.on_owner() {
             let busy = self.h.core.bind(py).borrow().busy();
             if busy {

@@ -52,6 +52,23 @@ def test_the_steerer_alone_does_not_drive() -> None:
     assert abs(s.pose[0]) < 20
 
 
+def test_the_steerers_corners_are_rounded_or_refused_as_in_scenario_files() -> None:
+    assert mobot.protocols.CORNER_RADIUS == 2000
+    sharp = [(0, 0), (3000, 0), (3000, 300)]  # a right angle with 300 mm beyond it
+    w = mobot.World(seed=0)
+    w.add_robot("s", model="tommy")
+    with pytest.raises(mobot.InvalidArgument, match="path point 1 turns 90°"):
+        w.run({"s": mobot.protocols.steerer(sharp)}, timeout=1)
+    with pytest.raises(mobot.InvalidArgument, match="corner_radius"):
+        w.run({"s": mobot.protocols.steerer(sharp, corner_radius=0)}, timeout=1)
+    # As drawn, or with room to round the corner, the Steerer starts (and waits to be pushed).
+    for path, radius in ((sharp, None), ([(0, 0), (3000, 0), (3000, 3000)], 2000.0)):
+        w = mobot.World(seed=0)
+        w.add_robot("s", model="tommy")
+        res = w.run({"s": mobot.protocols.steerer(path, corner_radius=radius)}, timeout=1)
+        assert res.reason == "timeout"
+
+
 def test_bad_circuit_arguments() -> None:
     w, r = crate_ahead()
     with pytest.raises(ValueError, match="path"):

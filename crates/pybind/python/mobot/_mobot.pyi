@@ -105,6 +105,7 @@ class Robot:
         name: str,
         *,
         path: Sequence[tuple[float, float]] | None = None,
+        corner_radius: float | None = None,
         slid: str = "left",
         from_normal: float = 0.0,
         params: Mapping[str, Any] | None = None,
@@ -217,6 +218,9 @@ class World:
         timeout: float | None = None,
         record: str | PathLike[str] | None = None,
     ) -> RunResult: ...
+
+CORNER_RADIUS: float
+"""The radius, mm, to which the Steerer's path corners are rounded (``mobot.protocols.steerer``)."""
 
 def scenarios() -> list[str]:
     """The names of the built-in scenarios."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any, Callable, Sequence
 
-from ._mobot import Robot, _check_params
+from ._mobot import CORNER_RADIUS, Robot, _check_params
 
 __all__ = [
     "two_m_theta",
@@ -25,6 +25,7 @@ __all__ = [
     "pusher",
     "pusher_with",
     "steerer",
+    "CORNER_RADIUS",
 ]
 
 Program = Callable[[Robot], Any]
@@ -76,14 +77,21 @@ def pusher_with(**params: Any) -> Program:
     return _with("pusher", params)
 
 
-def steerer(path: Sequence[tuple[float, float]], **params: Any) -> Program:
+def steerer(
+    path: Sequence[tuple[float, float]],
+    corner_radius: float | None = CORNER_RADIUS,
+    **params: Any,
+) -> Program:
     """The Steerer of Pusher/Steerer, following `path` (mm), with settings ``SteerParams``
     (lookahead, retarget_ticks, rotate_vel, rotate_accel, end_tolerance, window): returns its
-    program."""
+    program. As in scenario files, the path's corners are rounded to arcs of `corner_radius` mm
+    (``mobot.protocols.CORNER_RADIUS``, 2 m: the tightest bend the pair is tested on), and a
+    corner too sharp for that raises ``InvalidArgument`` naming its point when the program
+    starts; ``corner_radius=None`` follows the points as drawn."""
     points = list(path)
     _check_params("steer", params)
 
     def program(r: Robot) -> Any:
-        return r._circuit("steer", path=points, params=params)
+        return r._circuit("steer", path=points, corner_radius=corner_radius, params=params)
 
     return program
