@@ -11,14 +11,14 @@
 //! estimates the fraction that succeeds with a [`wilson`] interval; [`order`] reads Figure 10's
 //! partial order off the intervals and draws it.
 //!
-//! Measured 2026-12-12 (`mobot supermodularity all`: seed 0, each circuit's default sample
+//! Measured (`mobot supermodularity all`: seed 0, each circuit's default sample
 //! count, TOMMY and LILY in turn; the crate's `tests/figure_10.rs` asserts the order):
 //!
 //! | circuit | functioned correctly | 95 % Wilson interval |
 //! |---|---|---|
 //! | prim-push | 42/100 | [0.33, 0.52] |
-//! | push-track | 74/100 | [0.65, 0.82] |
-//! | align | 99/100 | [0.95, 1.00] |
+//! | push-track | 73/100 | [0.64, 0.81] |
+//! | align | 100/100 | [0.96, 1.00] |
 //! | ASYNC-ONLINE | 40/40 | [0.91, 1.00] |
 //!
 //! Figure 10's order comes out with non-overlapping intervals: prim-push < push-track < align,
@@ -33,17 +33,17 @@
 //! |---|---|---|
 //! | SPR (align ∥ prim-push) | 47/100 | [0.38, 0.57] |
 //! | graze | 93/100 | [0.86, 0.97] |
-//! | spin | 86/100 | [0.78, 0.91] |
+//! | spin | 82/100 | [0.73, 0.88] |
 //! | steer | 40/40 | [0.91, 1.00] |
-//! | 2Mθ | 18/40 | [0.31, 0.60] |
-//! | communicating 2M (footnote 2) | 27/40 | [0.52, 0.80] |
+//! | 2Mθ | 21/40 | [0.37, 0.67] |
+//! | communicating 2M (footnote 2) | 28/40 | [0.55, 0.82] |
 //! | Pusher/Steerer | 40/40 | [0.91, 1.00] |
 //!
 //! SPR sits with prim-push, as Figure 5 says (modular, not supermodular); graze and spin are
 //! near complete but for an edge each (a second robot in graze's way; spin from straight out of
 //! a corner); the Steerer and Pusher/Steerer complete; 2Mθ, on relocated starts and centres of
 //! friction, well below its experiment, and the communicating pair on the same configurations
-//! above it (every 2Mθ success and 9 more, for about 59 kbit a run; the intervals overlap).
+//! above it (28 against 21; the intervals overlap).
 //! Each space's module says what failed and why.
 //!
 //! Relocated to CAMEL alone (`--model camel`, seed 0, small counts, 2026-12-12): graze 19/20,
