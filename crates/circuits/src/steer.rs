@@ -52,7 +52,8 @@
 //! 19/20 at 50 N, 20/20 at 60 N. The brake is the Pusher's to pay: it must push `F + N` within
 //! its own force limit, and at 60 N a Pusher that has just traded roles in a back-and-fill
 //! (tests/pusher_steerer.rs) stalls for good in 9/20 runs. 50 N is the default: with TOMMY's
-//! 180 N, objects of up to about 130 N of floor friction.
+//! 180 N, objects of less than 130 N of floor friction, less the friction of the faces on the
+//! robots (near 130 N the Pusher cannot start the object at all).
 //!
 //! The robot never commands a speed, so it is compliant in the sense of property 5. Both kinds
 //! are the core's `'compliant` motion keyword, run in parallel with the heading servo:
