@@ -197,7 +197,7 @@ impl Path {
         // Each segment must hold the arcs of both its ends.
         for i in 0..n - 1 {
             let l = given.along[i + 1] - given.along[i];
-            if !(tangent[i] + tangent[i + 1] <= l) {
+            if tangent[i] + tangent[i + 1] > l {
                 let index = if tangent[i] >= tangent[i + 1] {
                     i
                 } else {

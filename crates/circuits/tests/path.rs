@@ -88,19 +88,19 @@ fn a_path_drawn_smooth_is_left_as_drawn() {
     let mut points = vec![[0.0f32, 0.0]];
     let (mut x, mut y, mut h) = (0.0f64, 0.0f64, 0.0f64);
     for (radius, turn_deg) in [
-        (f64::INFINITY, 0.0),
+        (f64::INFINITY, 0.0f64),
         (2000.0, 45.0),
         (3000.0, -90.0),
         (2500.0, 60.0),
     ] {
         let length: f64 = if radius.is_finite() {
-            radius * (turn_deg as f64).to_radians().abs()
+            radius * turn_deg.to_radians().abs()
         } else {
             500.0
         };
         let n = (length / 100.0).ceil() as usize;
         let dh = if radius.is_finite() {
-            (turn_deg as f64).to_radians() / n as f64
+            turn_deg.to_radians() / n as f64
         } else {
             0.0
         };
