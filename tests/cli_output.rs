@@ -5,26 +5,11 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-fn mobot(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .output()
-        .expect("the mobot binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+mod support;
+use support::{mobot, s, text};
 
 fn dir(test: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-out-{test}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    support::fresh_dir(&format!("cli-out-{test}"))
 }
 
 /// Runs mobot with stdout a pipe whose reading end is already closed (made by Python, which the

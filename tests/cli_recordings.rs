@@ -5,31 +5,16 @@
 
 use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use mobot_sim::record::{Recorder, RecordingMeta};
 use mobot_sim::session::Session;
 
-fn mobot(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .output()
-        .expect("the mobot binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+mod support;
+use support::{mobot, s, text};
 
 fn dir(test: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-rec-{test}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    support::fresh_dir(&format!("cli-rec-{test}"))
 }
 
 /// `align` run for `seconds` and recorded into `path` (as `mobot run --record` does).

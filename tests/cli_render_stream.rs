@@ -4,30 +4,15 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
 use mobot_sim::record::MAX_SAMPLES;
 
-fn mobot(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .output()
-        .expect("the mobot binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+mod support;
+use support::{mobot, s, text};
 
 fn dir(test: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-render-{test}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    support::fresh_dir(&format!("cli-render-{test}"))
 }
 
 /// `mobot run SCENARIO --timeout T --record F --picture P` (the goal is not met: exit 1).

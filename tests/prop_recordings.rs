@@ -15,78 +15,23 @@
 //! persistence files. A failure is shrunk and printed as the mutation; keep it as a plain
 //! regression test beside the fix.
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::sync::OnceLock;
-use std::time::{Duration, Instant};
 
 use proptest::prelude::*;
 use proptest::sample::Index;
-use proptest::test_runner::{Config, RngAlgorithm, RngSeed, TestCaseError, TestRunner};
+use proptest::test_runner::{TestCaseError, TestRunner};
 
 use mobot_sim::record::{self, RecordedMessage};
 
-/// A command still running after this long has hung.
-const HANG_GUARD: Duration = Duration::from_secs(60);
+mod support;
+use support::{mobot_guarded as mobot, s};
 
 /// Cases when `PROPTEST_CASES` is not set.
 const CASES: u32 = 64;
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("prop-recordings")
-}
-
-/// What a command did: its exit code (`None`: killed by a signal), stdout, stderr.
-struct Ran {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-/// Runs `mobot ARGS`, killing it if it outlives [`HANG_GUARD`] (then `Err`).
-fn mobot(args: &[&str]) -> Result<Ran, String> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the mobot binary runs");
-    let drain = |mut r: Box<dyn Read + Send>| {
-        std::thread::spawn(move || {
-            let mut b = Vec::new();
-            let _ = r.read_to_end(&mut b);
-            b
-        })
-    };
-    let out = drain(Box::new(child.stdout.take().unwrap()));
-    let err = drain(Box::new(child.stderr.take().unwrap()));
-    let deadline = Instant::now() + HANG_GUARD;
-    let status = loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            break st;
-        }
-        if Instant::now() > deadline {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("{args:?} still ran after {HANG_GUARD:?}: killed"));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    Ok(Ran {
-        code: status.code(),
-        stdout: text(&out.join().unwrap()),
-        stderr: text(&err.join().unwrap()),
-    })
 }
 
 /// The recording every case mutates, and its messages in a canonical order.
@@ -272,22 +217,7 @@ fn check(bytes: &[u8]) -> Result<(), TestCaseError> {
 
 #[test]
 fn mutated_recordings_never_panic_hang_or_verify_wrongly() {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(CASES);
-    let seed = std::env::var("PROPTEST_RNG_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(15);
-    let config = Config {
-        cases,
-        failure_persistence: None,
-        rng_algorithm: RngAlgorithm::ChaCha,
-        rng_seed: RngSeed::Fixed(seed),
-        max_shrink_iters: 200,
-        ..Config::default()
-    };
+    let config = support::proptest_config(CASES);
     let base = base();
     // Unmutated, it verifies: the property below is not vacuous.
     let o = mobot(&["replay", s(&dir().join("align.mcap")), "--verify"]).unwrap();

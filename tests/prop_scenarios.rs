@@ -41,80 +41,25 @@ mod mutation;
 #[path = "prop_scenarios/schema.rs"]
 mod schema;
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
 
 use proptest::prelude::*;
 use proptest::sample::Index;
-use proptest::test_runner::{Config, RngAlgorithm, RngSeed, TestCaseError, TestRunner};
+use proptest::test_runner::{TestCaseError, TestRunner};
 
 use mobot_sim::builtin;
+
+mod support;
+use support::{mobot_guarded as mobot, s, text};
 
 use mutation::{Expect, apply, mutation, set_number, set_value};
 use schema::{Line, VALUES, bases, numbers};
 
-/// A command still running after this long has hung.
-const HANG_GUARD: Duration = Duration::from_secs(60);
-
 /// Cases when `PROPTEST_CASES` is not set.
 const CASES: u32 = 64;
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("prop-scenarios")
-}
-
-/// What a command did: its exit code (`None`: killed by a signal), stdout, stderr.
-struct Ran {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-/// Runs `mobot ARGS`, killing it if it outlives [`HANG_GUARD`] (then `Err`).
-fn mobot(args: &[&str]) -> Result<Ran, String> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the mobot binary runs");
-    let drain = |mut r: Box<dyn Read + Send>| {
-        std::thread::spawn(move || {
-            let mut b = Vec::new();
-            let _ = r.read_to_end(&mut b);
-            b
-        })
-    };
-    let out = drain(Box::new(child.stdout.take().unwrap()));
-    let err = drain(Box::new(child.stderr.take().unwrap()));
-    let deadline = Instant::now() + HANG_GUARD;
-    let status = loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            break st;
-        }
-        if Instant::now() > deadline {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("{args:?} still ran after {HANG_GUARD:?}: killed"));
-        }
-        std::thread::sleep(Duration::from_millis(5));
-    };
-    Ok(Ran {
-        code: status.code(),
-        stdout: text(&out.join().unwrap()),
-        stderr: text(&err.join().unwrap()),
-    })
 }
 
 /// Whether `err` places the error in `file` as the loader does: `FILE:LINE:COL:`.
@@ -186,22 +131,7 @@ fn check(bytes: &[u8], expect: &Expect) -> Result<(), TestCaseError> {
 
 #[test]
 fn mutated_scenarios_never_panic_hang_or_run_unchecked() {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(CASES);
-    let seed = std::env::var("PROPTEST_RNG_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(15);
-    let config = Config {
-        cases,
-        failure_persistence: None,
-        rng_algorithm: RngAlgorithm::ChaCha,
-        rng_seed: RngSeed::Fixed(seed),
-        max_shrink_iters: 200,
-        ..Config::default()
-    };
+    let config = support::proptest_config(CASES);
     let d = dir();
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
