@@ -13,7 +13,10 @@ use std::rc::Rc;
 
 use mobot_core::{MotionError, Robot};
 use mobot_sim::runner::{RobotId, Runner};
-use mobot_sim::{BodyId, ObjectSpec, Pose, ROBOT_DIAMETER, Shape, SimBus, World, WorldConfig};
+use mobot_sim::{
+    BlowUp, BlowUpCause, BodyId, ObjectSpec, Pose, ROBOT_DIAMETER, Shape, SimBus, SimError, World,
+    WorldConfig,
+};
 
 use crate::model::Model;
 use crate::seed::Draw;
@@ -134,10 +137,18 @@ pub fn nearest_face(size: [f64; 2], p: Pose) -> usize {
 }
 
 /// Ticks `run` until `done` says so or `limit` simulated seconds have passed; returns whether
-/// `done` said so.
+/// `done` said so. A body that leaves the world's valid range ends the sample as not done: the
+/// circuit went where the physics no longer holds, and did not do its job there.
 pub fn run_until(run: &mut Runner, limit: f64, mut done: impl FnMut(&Runner) -> bool) -> bool {
     while run.world().time() < limit {
-        run.tick().expect("the simulation runs");
+        match run.tick() {
+            Ok(()) => {}
+            Err(SimError::BlowUp(BlowUp {
+                cause: BlowUpCause::OutOfRange { .. },
+                ..
+            })) => return false,
+            Err(e) => panic!("the simulation runs: {e}"),
+        }
         if done(run) {
             return true;
         }
@@ -382,6 +393,29 @@ mod tests {
             );
             assert_eq!(nearest_face(size, p), i);
         }
+    }
+
+    #[test]
+    fn a_sample_that_leaves_the_range_is_not_done_and_no_panic() {
+        let world = World::new(WorldConfig::default()).unwrap();
+        let mut run = Runner::new(world, 100.0).unwrap();
+        let edge = mobot_sim::limits::MAX_COORDINATE / 1000.0;
+        let pose = Pose {
+            x: edge - 0.2,
+            y: 0.0,
+            theta: 0.0,
+        };
+        let robot = run
+            .add_robot("r", &mobot_sim::RobotSpec::tommy(), pose)
+            .unwrap();
+        run.spawn(robot, |r| async move {
+            r.translate().vel(300.0).by(5000.0).await.map(|_| ())
+        })
+        .unwrap();
+        // 1.2 m to the end of the margin at 300 mm/s: out of range after about 4 s.
+        assert!(!run_until(&mut run, 20.0, |_| false));
+        let t = run.world().time();
+        assert!(t > 3.0 && t < 8.0, "ended at {t} s");
     }
 
     #[test]
