@@ -3,40 +3,27 @@
 //! record → replay --verify → render. Scenarios are kept short (`align`, ~13 simulated seconds).
 
 use std::io::Cursor;
-use std::ops::ControlFlow;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
+use std::process::Output;
 
 use mobot_sim::builtin::builtins;
-use mobot_sim::record::{self, Recorder, RecordingMeta};
-use mobot_sim::session::Session;
+use mobot_sim::record;
 use serde_json::Value;
 
-fn mobot(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mobot"))
-        .args(args)
-        .output()
-        .expect("the mobot binary runs")
-}
+mod support;
+use support::{mobot, s};
 
 fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
+    support::text(&o.stdout)
 }
 
 fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
+    support::text(&o.stderr)
 }
 
 /// A fresh directory for one test's files.
 fn dir(test: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{test}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    support::fresh_dir(&format!("cli-{test}"))
 }
 
 #[test]
@@ -225,7 +212,7 @@ fn record_then_replay_verify_exits_0_and_render_draws_it() {
     let o = mobot(&["replay", s(&short), "--verify"]);
     assert_eq!(o.status.code(), Some(0), "{}{}", stdout(&o), stderr(&o));
 
-    // --picture without --record draws from an in-memory recording.
+    // --picture without --record draws from a scratch recording.
     let pic = d.join("run.svg");
     let o = mobot(&["run", "align", "--picture", s(&pic), "--quiet"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
@@ -237,23 +224,7 @@ fn replay_verify_exits_1_naming_the_first_divergence() {
     // A recording whose metadata claims seed 1 but whose run used seed 0.
     let d = dir("diverge");
     let mcap = d.join("lying.mcap");
-    let text = mobot_sim::builtin::builtin("align").unwrap().toml;
-    let mut session = Session::from_text("align", text, Some(0)).unwrap();
-    session.set_timeout(2.0).unwrap();
-    let meta = RecordingMeta {
-        scenario_name: "align".into(),
-        scenario_toml: text.into(),
-        seed: 1,
-        mobot_version: "test".into(),
-    };
-    let mut rec = Recorder::create(&mcap, &meta, session.runner()).unwrap();
-    session
-        .run_with(|s| {
-            rec.record_tick(s.runner()).unwrap();
-            ControlFlow::Continue(())
-        })
-        .unwrap();
-    rec.finish().unwrap();
+    support::record_align(&mcap, 1, Some(2.0));
     let o = mobot(&["replay", s(&mcap), "--verify"]);
     assert_eq!(o.status.code(), Some(1), "{}{}", stdout(&o), stderr(&o));
     let err = stderr(&o);

@@ -3,12 +3,8 @@
 //! `mcap` writer) verifies, a recording of zero ticks verifies, and reading `/dev/zero` under a
 //! small address-space limit ends cleanly (the reader streams).
 
-use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-use mobot_sim::record::{Recorder, RecordingMeta};
-use mobot_sim::session::Session;
 
 mod support;
 use support::{mobot, s, text};
@@ -19,25 +15,7 @@ fn dir(test: &str) -> PathBuf {
 
 /// `align` run for `seconds` and recorded into `path` (as `mobot run --record` does).
 fn record(path: &Path, seconds: Option<f64>) {
-    let toml = mobot_sim::builtin::builtin("align").unwrap().toml;
-    let mut session = Session::from_text("align", toml, Some(0)).unwrap();
-    let meta = RecordingMeta {
-        scenario_name: "align".into(),
-        scenario_toml: toml.into(),
-        seed: 0,
-        mobot_version: "test".into(),
-    };
-    let mut rec = Recorder::create(path, &meta, session.runner()).unwrap();
-    if let Some(t) = seconds {
-        session.set_timeout(t).unwrap();
-        session
-            .run_with(|s| {
-                rec.record_tick(s.runner()).unwrap();
-                ControlFlow::Continue(())
-            })
-            .unwrap();
-    }
-    rec.finish().unwrap();
+    support::record_align(path, 0, seconds);
 }
 
 /// The top-level records of an MCAP file: (offset, opcode, length).

@@ -3,10 +3,13 @@
 #![allow(dead_code)]
 
 use std::io::Read;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+use mobot_sim::record::{Recorder, RecordingMeta};
+use mobot_sim::session::Session;
 use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
 
 /// Runs `mobot ARGS` to its end.
@@ -95,4 +98,28 @@ pub fn proptest_config(cases: u32) -> Config {
         max_shrink_iters: 200,
         ..Config::default()
     }
+}
+
+/// The built-in `align` run with seed 0 for `seconds` (none: not a tick) and recorded into
+/// `path` as `mobot run --record` does, its metadata claiming seed `claimed` (0: the truth).
+pub fn record_align(path: &Path, claimed: u64, seconds: Option<f64>) {
+    let toml = mobot_sim::builtin::builtin("align").unwrap().toml;
+    let mut session = Session::from_text("align", toml, Some(0)).unwrap();
+    let meta = RecordingMeta {
+        scenario_name: "align".into(),
+        scenario_toml: toml.into(),
+        seed: claimed,
+        mobot_version: "test".into(),
+    };
+    let mut rec = Recorder::create(path, &meta, session.runner()).unwrap();
+    if let Some(t) = seconds {
+        session.set_timeout(t).unwrap();
+        session
+            .run_with(|s| {
+                rec.record_tick(s.runner()).unwrap();
+                ControlFlow::Continue(())
+            })
+            .unwrap();
+    }
+    rec.finish().unwrap();
 }

@@ -1050,40 +1050,6 @@ impl World {
         self.bumper_steps = Some(steps.max(1));
     }
 
-    /// Pairs of bodies whose shapes interpenetrate by more than `tolerance` metres, with the
-    /// depth, in body order (walls may meet walls). Used to refuse a start in which bodies overlap.
-    pub fn overlaps(&self, tolerance: f64) -> Vec<(BodyId, BodyId, f64)> {
-        let colliders = |b: &Body| self.physics.bodies[b.handle].colliders().to_vec();
-        let mut out = Vec::new();
-        for (i, a) in self.bodies.iter().enumerate() {
-            for (j, b) in self.bodies.iter().enumerate().skip(i + 1) {
-                if a.kind == BodyKind::Wall && b.kind == BodyKind::Wall {
-                    continue;
-                }
-                let mut deepest = 0.0f64;
-                for ca in colliders(a) {
-                    for cb in colliders(b) {
-                        let (ca, cb) = (&self.physics.colliders[ca], &self.physics.colliders[cb]);
-                        let contact = rapier2d::parry::query::contact(
-                            ca.position(),
-                            ca.shape(),
-                            cb.position(),
-                            cb.shape(),
-                            0.0,
-                        );
-                        if let Ok(Some(c)) = contact {
-                            deepest = deepest.max(-(c.dist as f64));
-                        }
-                    }
-                }
-                if deepest > tolerance {
-                    out.push((BodyId(i), BodyId(j), deepest));
-                }
-            }
-        }
-        out
-    }
-
     /// Read-only access to the underlying rapier world (contacts, queries).
     pub fn rapier(&self) -> &PhysicsWorld {
         &self.physics
