@@ -2,129 +2,14 @@
 //! origin as the range allows gives the outcome it gives at home (success, and the object's turn
 //! within 1°), and a position beyond the range is refused, naming the key and its line.
 
+#[path = "world_range/moved.rs"]
+mod moved;
+
 use mobot_sim::builtin::builtin;
 use mobot_sim::limits::{MAX_COORDINATE, RUN_MARGIN};
 use mobot_sim::session::Session;
 use mobot_sim::{BlowUpCause, SimError, scenario};
-
-/// `text` with every world position moved by `(dx, dy)` mm (object frames move with their
-/// objects: polygon points and centres of friction stay).
-fn translated(text: &str, dx: f64, dy: f64) -> String {
-    let mut t: toml::Table = toml::from_str(text).unwrap();
-    fn shift(v: &mut toml::Value, dx: f64, dy: f64) {
-        let a = v.as_array_mut().unwrap();
-        for (i, d) in [(0, dx), (1, dy)] {
-            let x = a[i].as_float().or(a[i].as_integer().map(|n| n as f64));
-            a[i] = toml::Value::Float(x.unwrap() + d);
-        }
-    }
-    let shift_all = |v: &mut toml::Value| {
-        for p in v.as_array_mut().unwrap() {
-            shift(p, dx, dy);
-        }
-    };
-    for r in t
-        .get_mut("robot")
-        .and_then(|v| v.as_array_mut())
-        .into_iter()
-        .flatten()
-    {
-        shift(r.get_mut("pose").unwrap(), dx, dy);
-        if let Some(p) = r.get_mut("params") {
-            if let Some(path) = p.get_mut("path") {
-                shift_all(path);
-            }
-            if let Some(plan) = p.get_mut("plan") {
-                plan.as_array_mut().unwrap().iter_mut().for_each(shift_all);
-            }
-        }
-    }
-    for o in t
-        .get_mut("object")
-        .and_then(|v| v.as_array_mut())
-        .into_iter()
-        .flatten()
-    {
-        shift(o.get_mut("pose").unwrap(), dx, dy);
-    }
-    for w in t
-        .get_mut("wall")
-        .and_then(|v| v.as_array_mut())
-        .into_iter()
-        .flatten()
-    {
-        shift(w.get_mut("start").unwrap(), dx, dy);
-        shift(w.get_mut("end").unwrap(), dx, dy);
-    }
-    if let Some(g) = t.get_mut("goal") {
-        if let Some(r) = g.get_mut("reach") {
-            shift(r, dx, dy);
-        }
-        if let Some(f) = g.get_mut("follow") {
-            shift_all(f.get_mut("path").unwrap());
-        }
-    }
-    emit(&t)
-}
-
-/// `t` as TOML text: tables as `[name]`, arrays of tables as `[[name]]`, everything below them
-/// inline (toml's own writer is behind a feature this crate does not build).
-fn emit(t: &toml::Table) -> String {
-    fn inline(v: &toml::Value) -> String {
-        match v {
-            toml::Value::String(s) => format!("{s:?}"),
-            toml::Value::Integer(n) => n.to_string(),
-            toml::Value::Float(x) => format!("{x:?}"),
-            toml::Value::Boolean(b) => b.to_string(),
-            toml::Value::Array(a) => {
-                let items: Vec<String> = a.iter().map(inline).collect();
-                format!("[{}]", items.join(", "))
-            }
-            toml::Value::Table(t) => {
-                let items: Vec<String> = t
-                    .iter()
-                    .map(|(k, v)| format!("{k} = {}", inline(v)))
-                    .collect();
-                format!("{{ {} }}", items.join(", "))
-            }
-            toml::Value::Datetime(d) => d.to_string(),
-        }
-    }
-    let body = |t: &toml::Table| -> String {
-        t.iter()
-            .map(|(k, v)| format!("{k} = {}\n", inline(v)))
-            .collect()
-    };
-    let mut out = String::new();
-    let mut tables = String::new();
-    for (k, v) in t {
-        match v {
-            toml::Value::Table(sub) => tables += &format!("[{k}]\n{}", body(sub)),
-            toml::Value::Array(a) if a.iter().all(toml::Value::is_table) && !a.is_empty() => {
-                for e in a {
-                    tables += &format!("[[{k}]]\n{}", body(e.as_table().unwrap()));
-                }
-            }
-            v => out += &format!("{k} = {}\n", inline(v)),
-        }
-    }
-    out + &tables
-}
-
-/// The scenario's run: whether it met its goal, and how far its goal's object turned, degrees.
-fn outcome(text: &str, seed: u64) -> (bool, f64) {
-    let mut s =
-        Session::from_text("moved.toml", text, Some(seed)).unwrap_or_else(|e| panic!("{e}"));
-    let summary = s.run().unwrap();
-    let object = s.scenario().goal.as_ref().unwrap().object.clone().unwrap();
-    let turned = summary
-        .objects
-        .iter()
-        .find(|o| o.name == object)
-        .unwrap()
-        .turned;
-    (summary.success, turned)
-}
+use moved::{outcome, translated};
 
 /// The largest offsets, on each axis, by which `text` can be moved in direction `sign` and still
 /// load: its extreme position on the axis goes to the edge of the range.
@@ -223,35 +108,5 @@ fn a_robot_that_drives_out_of_the_range_ends_the_run() {
             }
         }
         other => panic!("the run did not end out of range: {other:?}"),
-    }
-}
-
-/// Measures, for the notes (docs/notes/world-range.md): `cargo test -p mobot-sim --test
-/// world_range -- --ignored --nocapture measure`.
-#[test]
-#[ignore]
-fn measure() {
-    let env = |k: &str, d: &str| std::env::var(k).unwrap_or(d.into());
-    let list = |s: String| -> Vec<f64> { s.split(',').map(|x| x.parse().unwrap()).collect() };
-    let names = env("NAMES", "push-straight,couch-reorient");
-    let seeds = list(env("SEEDS", "0,1"));
-    let offsets = list(env("OFFSETS_M", "5,10,20,50,100"));
-    for name in names.split(',') {
-        let text = builtin(name).unwrap().toml;
-        for &seed in &seeds {
-            let seed = seed as u64;
-            let home = outcome(text, seed);
-            println!("{name} seed {seed}: at home {home:?}");
-            for &metres in &offsets {
-                for sign in [1.0, -1.0] {
-                    let d = sign * metres * 1000.0;
-                    let moved = outcome(&translated(text, d, d), seed);
-                    println!(
-                        "{name} seed {seed}: moved by ({d}, {d}) mm: {moved:?}, turn off by {:.3}°",
-                        moved.1 - home.1
-                    );
-                }
-            }
-        }
     }
 }
