@@ -18,10 +18,9 @@
 //! ([`LastContact::ahead`]: the search then aims along the heading it met it at).
 //!
 //! Before this, a CAMEL that lost the couch searched with a sonar it does not have, read
-//! nothing, and drove off along its heading (align's approach reaches 1.5 m). Measured
-//! 2026-12-12: a CAMEL lost near the couch's corner finds it again in 20/20 seeds, against
-//! 9/20 before (`tests/touch_search.rs`); in ASYNC-ONLINE two CAMELs turn the couch 141° in
-//! 300 s on average (seeds 0-9), 63° without this search (`tests/portability.rs`).
+//! nothing, and drove off along its heading (align's approach reaches 1.5 m).
+//! `tests/touch_search.rs` measures the search against that, and `tests/portability.rs` in
+//! ASYNC-ONLINE; past figures are in docs/notes/circuits-history.md.
 
 use mobot_core::bus::{Bus, Direction, Pose, SonarRing};
 use mobot_core::{MotionError, Robot};

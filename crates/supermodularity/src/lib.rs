@@ -23,8 +23,7 @@
 //!
 //! Figure 10's order comes out with non-overlapping intervals: prim-push < push-track < align,
 //! ASYNC-ONLINE (the last two overlap: the report does not order them either). Each space's
-//! module says what failed and why. Another seed gives the same order (`--seed 1`: 38/100
-//! [0.29, 0.48], 74/100 [0.65, 0.82], 98/100 [0.93, 0.99], 40/40 [0.91, 1.00]).
+//! module says what failed and why.
 //!
 //! The other circuits and protocols (`mobot supermodularity all` measures them after Figure 10's
 //! four; same seed, models and default counts):
@@ -46,15 +45,8 @@
 //! above it (28 against 21; the intervals overlap).
 //! Each space's module says what failed and why.
 //!
-//! Relocated to CAMEL alone (`--model camel`, seed 0, small counts, 2026-12-12): graze 19/20,
-//! SPR 6/20, **spin 6/20** (its fixed run-on and 125° turn are a ring robot's), steer 8/8,
-//! **Pusher/Steerer 4/8**; 2Mθ and the communicating 2M were not measured on CAMEL.
-//!
-//! Relocated across all three models (`--model any`, 150 samples; ASYNC-ONLINE 60) the fractions
-//! are 0.40 [0.33, 0.48], 0.73 [0.66, 0.80], 0.93 [0.88, 0.96] and 0.87 [0.76, 0.93] (push-track
-//! and ASYNC-ONLINE remeasured after push-track's blade transformation): CAMEL brings
-//! ASYNC-ONLINE down to 14/20, and its interval then overlaps push-track's. The order is
-//! the report's on its ring robots, not across the TOMMY → CAMEL relocation.
+//! `--seed`, `--model camel` and `--model any` rerun the measurement on another seed or relocated
+//! to CAMEL; past figures of such runs are in docs/notes/supermodularity-history.md.
 
 pub mod graph_svg;
 pub mod measure;

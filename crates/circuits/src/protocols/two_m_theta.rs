@@ -70,11 +70,10 @@
 //! turning, at the heading it had reached; if a later push turns it back through θ₀ and ~3°
 //! beyond, the robots step the other way. The object's line of travel is the held headings',
 //! +x, and its heading is held where the reaction left it: the ~3° resolution plus what it
-//! turned while the robots reacted (with the ring alone, a median of 3.8° at 15 s, quartiles
-//! 3.2-4.5°), plus what it creeps afterwards. The creep is the robots' unequal progress (their
-//! encoders' scale errors, 0.3 % each): up to ~2° from 15 s to the end of the 3 m, either way,
-//! and the ring cannot see it, since it reads +15° from ~3° to ~28°. That is why the first
-//! push is read actively (see below): a lower held angle leaves room for the creep.
+//! turned while the robots reacted, plus what it creeps afterwards. The creep is the robots'
+//! unequal progress (their encoders' scale errors, 0.3 % each), either way, and the ring cannot
+//! see it, since it reads +15° from ~3° to ~28°. That is why the first push is read actively
+//! (see below): a lower held angle leaves room for the creep.
 //!
 //! # What the physics allows: which offsets can be held at all
 //!
@@ -92,90 +91,44 @@
 //!
 //! # The first push, read actively
 //!
-//! The ring's ~3° is what the remaining failures came from. When the centre of friction lies
-//! beyond the pair's window the box turns as soon as it moves, fast (4-7°/s: one robot is
-//! stalled at its force limit and the other turns the box about it), and the two robots see the
-//! ring open at slightly different angles (their headings differ by their start jitter), so the
-//! first to step leaves the other turning the box alone. With the ring alone the box was held at
-//! a median 3.8° after the first step, and its creep afterwards (up to ~2° either way, the
-//! robots' encoder scale errors) took a fifth of those runs past 5°. For the larger offsets
-//! that creep cannot be undone (see above: the pair's window cannot be moved past the centre of
-//! friction), only a lower held angle helps.
+//! The ring's ~3° is what the ring loop's failures come from. When the centre of friction lies
+//! beyond the pair's window the box turns as soon as it moves, fast (one robot is stalled at its
+//! force limit and the other turns the box about it), and the two robots see the ring open at
+//! slightly different angles (their headings differ by their start jitter), so the first to step
+//! leaves the other turning the box alone. With the ring alone the box is held a little past the
+//! ring's ~3° after the first step, and its creep afterwards (either way, the robots' encoder
+//! scale errors) can take it past 5°. For the larger offsets that creep cannot be undone (see
+//! above: the pair's window cannot be moved past the centre of friction), only a lower held
+//! angle helps.
 //!
 //! So, read with align as the report's orientation sensor ("the relative orientation sensor is
 //! implemented by using the circuit (align)"), actively: [`bracket_window`] sweeps the front
 //! pair's window edge to edge and takes its middle, the face normal to about 0.1° (tests/
-//! bracket.rs: worst 0.13° against the world's truth, the ring as it stands 12.5°). Each robot
-//! first squares its heading to that normal (so the line of pushing is the normal, and the
-//! ring's window is centred on it for both robots alike); then its first push is short,
+//! bracket.rs measures it against the world's truth). Each robot first squares its heading to
+//! that normal (so the line of pushing is the normal, and the ring's window is centred on it for
+//! both robots alike); then its first push is short,
 //! [`probe_push`](TwoMThetaParams::probe_push) (15 mm, in which the box turns by at most 15/600
 //! rad ≈ 1.4°), it waits [`probe_wait`](TwoMThetaParams::probe_wait) (1 s: its partner's push
 //! has ended or stalled too, and the box is at rest), and reads θ again by [`bracket_theta`]. A
 //! change beyond [`fine_tolerance`](TwoMThetaParams::fine_tolerance) (0.5°) is the departure,
 //! and the robot shifts by its sign; both read the same box at rest, so both shift, at ~1.4°
 //! instead of ~4°. Then Figure 12's loop on the ring, unchanged. That is
-//! [`probes`](TwoMThetaParams::probes) = 1; more short pushes did no better (below).
+//! [`probes`](TwoMThetaParams::probes) = 1.
 //!
-//! # Measured
+//! tests/two_m_theta.rs measures 2Mθ against SPR on 80 seeds (`scripts/experiments` writes the
+//! current figures to EXPERIMENTS.md); past figures and what was tried are in
+//! docs/notes/circuits-history.md.
 //!
-//! tests/two_m_theta.rs, 80 seeds (2026-12-12, this version): 2Mθ **76/80 (95 %)** succeed, SPR
-//! 42/80. Within the window (|cof| ≤ 128 mm) 41/43 (SPR 40/43); beyond it, out to ±20 %, 35/37
-//! (SPR 2/37). |heading change| median 1.36° (quartiles 0.68-2.16°, 90th percentile 2.98°)
-//! against SPR's 3.66°; mean 2.59° vs 7.57°; mean |drift| 16 mm vs 321 mm. The four failures
-//! are all the ring loop's hunting after the first push (5-18 steps): seed 7 (|cof| 219 mm) 18
-//! steps, 0.22 m done at the time limit; seed 9 (146 mm) turned to 31°; seed 18 (78 mm) 0.55 m
-//! done, 8°; seed 29 (69 mm) turned to 54°. The ±20 % is met in 95 % of runs; it is not met
-//! with margin: one run fewer is 94 %.
+//! # Limits of the ring loop
 //!
-//! The `push-straight` built-in (mobot-sim's scenarios/push-straight.toml: the same box with its
-//! centre of friction 150 mm off, no start jitter, the defaults) with `fine` on: 18/20 seeds
-//! reach its goal, seeds 6 and 7 time out at 120 s after 2.8 and 2.1 m (hunting), the box
-//! turned 0.4-4.7° at the end; with it off 20/20 (tests/builtin.rs). So `fine` is off by
-//! default, and the experiment turns it on.
-//!
-//! What was tried on the same 80 seeds (before this version, 71/80 = 89 %: five held at
-//! 5.3-6.9° after one step each, three hunted, one turned away with a robot stepping alone):
-//!
-//! - the step halving on each reversal ([`halve_on_reversal`](TwoMThetaParams::halve_on_reversal),
-//!   a binary search for the window), ring only: 71/80 (one hunting run fixed, another lost);
-//!   with the active first push: 75/80 (against 76/80 without). Kept as an option, off.
-//! - squaring to the face by [`bracket_window`] at the start, then the ring only: 70/80 (eight
-//!   runs held at 5.0-5.5°: the first step is still taken at the ring's ~3°).
-//! - θ read only actively, a full sweep every 40 mm while pushing: 9/80. A sweep takes ~1.5 s
-//!   (too slow for the first turn), turning up to 12° while pushing turns the box, and a stalled
-//!   robot never pushes the 40 mm to its next reading.
-//! - the ring every tick plus an active reading every 40 mm while a departure is carried, to
-//!   step again on creep: 66/80 with full sweeps, 64/80 with one-edge sweeps (a turn only as
-//!   large as the normal is beyond the window). The two robots' readings differ by their own
-//!   odometry's heading drift (~0.5°/√m), so a slow creep crosses the tolerance for one robot
-//!   long before the other, and the one that steps alone turns the box away.
-//! - 2 short pushes: 74/80 (with halving); 4 short pushes of 15 mm with 0.5 s waits: 62/80
-//!   (with the short push as a `'by` move then; see below).
-//!
-//! A short push made as a force-limited `'by` move (`translate().by(15).torque(70)`, ended by
-//! a stall) left many runs crawling at ~5 mm/s to the time limit, both robots pressed square and
-//! translating (1 short push: 69/80, of which five such); made as [`prim_push`] until 15 mm it
-//! does not. Why the `'by` move does that was not found; not the move by itself: one such
-//! move from the experiment's start (seeds 0-5) ends after 15 mm in 0.77-0.84 s when both
-//! robots make it, and stalls after 0.2 s (its debounce) when one makes it alone.
-//!
-//! What remains: the hunting of the ring loop when a run's offset puts the pair near the edge
-//! of its window after the first step. The ring's 15° reading and the carried departure are as
-//! before (below); finite graces, other steps, settles and rearms did worse there.
-//!
-//! # Measured limits of the ring loop
-//!
-//! In tests/two_m_theta.rs (before the active first push): if one step does not bring the
-//! centre of friction inside the pair's window, the object keeps turning and, with the default
-//! infinite grace, the push never ends (the box turns away). A finite grace makes the robots
-//! step again on a persisting departure, but a box held straight at 4° is a persisting
-//! departure too, so the robots hunt across the window (80 seeds, step 150 mm: grace 60 mm
-//! 50/80 succeed, 150 mm 47/80, never 71/80; with the old step of 100 mm, seeds 0–19: 40 mm
-//! 13/20, 200 mm 9/20, 400 mm 10/20, never 16/20). Settles of 1 and 2 ticks, rearms of 10 and
-//! 40 mm and a harder back-off acceleration did no better either. The robots also read the
-//! departure at slightly different object angles (their held headings differ by up to 2° from
-//! their start jitter), so sometimes only one of them steps, and the other, pushing alone,
-//! turns the box on.
+//! If one step does not bring the centre of friction inside the pair's window, the object keeps
+//! turning and, with the default infinite grace, the push never ends (the box turns away). A
+//! finite grace makes the robots step again on a persisting departure, but a box held straight
+//! at 4° is a persisting departure too, so the robots hunt across the window. The robots also
+//! read the departure at slightly different object angles (their held headings differ by up to
+//! 2° from their start jitter), so sometimes only one of them steps, and the other, pushing
+//! alone, turns the box on. What remains after the active first push is that hunting, when a
+//! run's offset puts the pair near the edge of its window after the first step.
 //!
 //! # translate-left/right on a synchro drive
 //!
@@ -190,11 +143,8 @@
 //! below `2w` cannot jump over the window, and one step stops the turn for every offset from
 //! the window's edge (`w`) to `w + step`. For the experiment's ±20 % (offsets beyond the window
 //! run from ~122 mm to 240 mm) one step does it if it is at least 240 − 122 = 118 mm and at most
-//! 2 × 122 = 244 mm; the default 150 mm lies in between (32 mm spare at 240 mm). The old 100 mm
-//! did not reach past |cof| ≈ 222 mm, and those runs turned the box away. Steps of 130, 170
-//! and 180 mm did worse on 80 seeds with the ring alone (66/80 and 69/80 against 71/80 for 130
-//! and 170: more runs left short, or more hunting). The robots know none of these numbers, so
-//! it is a parameter.
+//! 2 × 122 = 244 mm; the default 150 mm lies in between (32 mm spare at 240 mm). The robots know
+//! none of these numbers, so it is a parameter.
 //!
 //! # Impediments
 //!
@@ -269,9 +219,8 @@ pub struct TwoMThetaParams {
     pub approach: AlignParams,
     /// Whether the first push is read actively ([`bracket_theta`], to a fraction of a degree:
     /// see the module docs) before Figure 12's loop on the ring. Off by default: the
-    /// experiment (tests/two_m_theta.rs) turns it on; the `push-straight` built-in, which takes
-    /// the defaults, times out on 2 of its 20 seeds with it (the ring loop hunting after the
-    /// first step), against none without.
+    /// experiment (tests/two_m_theta.rs) runs both; with it on, the ring loop can hunt after
+    /// the first step (past runs of the `push-straight` built-in: docs/notes/circuits-history.md).
     pub fine: bool,
     /// The active reading's sweep.
     pub bracket: BracketParams,

@@ -25,12 +25,11 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity align`, 100 samples, TOMMY and LILY in turn):
-//! **99/100 = 0.99, 95 % interval [0.95, 1.00]** (TOMMY 49/50, LILY 50/50). The one failure
-//! (sample 40) is a robot near a corner of a long face, 54° off, with a second robot on the box:
-//! align *reported* square after four reacquires but stood 21° off the face (world truth), which
-//! is why the specification does not trust the circuit's own word. With CAMEL too (`--model
-//! any --samples 150`): 140/150 = 0.93 [0.88, 0.96]; TOMMY 49/50, LILY 47/50, CAMEL 44/50.
+//! `mobot supermodularity align` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. An earlier run's one failure was a robot near a corner of
+//! a long face, far off the normal, with a second robot on the box: align *reported* square after
+//! four reacquires but stood well off the face (world truth), which is why the specification does
+//! not trust the circuit's own word.
 
 use mobot_circuits::{AlignParams, Aligned, Rng, align};
 use mobot_sim::Pose;

@@ -16,35 +16,22 @@
 //!
 //! The object turns the intended way by the intended amount in time: the couch turns at least
 //! 45° clockwise within 120 simulated seconds (world truth; the run stops as soon as it has).
-//! The report's runs turned couches through more than three revolutions, and
-//! mobot-circuits' `tests/async_online.rs` measures that (1080° in 20/20 runs, at 3.18°/s mean
-//! since the push tracks the face; 1.68°/s with the report's held heading): minutes of
-//! simulation per run, too dear for hundreds of samples. An eighth of a turn is where
-//! the protocol has already had to go through its hard part: a first push-track from a
-//! random start, usually a spin or a graze, and the friction-cone sensor where a robot starts on
-//! the wrong half of a face; 120 s is about four times the mean time to 45° at the couch test's
-//! rate with the held heading (eight times with the face tracked, the default). It takes 40 samples by default against the single-robot circuits' 100: with every sample
-//! succeeding that is the interval [0.91, 1], already clear of push-track's (upper bound 0.82 as
-//! measured), and a sample costs two or three robots' simulation.
+//! The report's runs turned couches through more than three revolutions, and mobot-circuits'
+//! `tests/async_online.rs` measures that: minutes of simulation per run, too dear for hundreds of
+//! samples. An eighth of a turn is where the protocol has already had to go through its hard part:
+//! a first push-track from a random start, usually a spin or a graze, and the friction-cone sensor
+//! where a robot starts on the wrong half of a face; 120 s is about four times the mean time to 45°
+//! at the couch test's rate with the held heading (eight times with the face tracked, the default).
+//! It takes 40 samples by default against the single-robot circuits' 100: with every sample
+//! succeeding that is the interval [0.91, 1], already clear of push-track's, and a sample costs two
+//! or three robots' simulation.
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity async-online`, 40 samples, TOMMY and LILY in
-//! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**, with 45° reached in 10-30 simulated
-//! seconds in the samples printed while developing. Remeasured after the servo's anti-windup
-//! and the extended-surface `seek` (19:28 UTC, the same command): **38/40 = 0.95 [0.83, 0.99]**
-//! (TOMMY 20/20, LILY 18/20), still clear of push-track's 0.74 [0.65, 0.82]. With the push tracking
-//! the face (now the protocol's default; `tests/figure_10.rs`, the same 40 samples): **38/40 = 0.95
-//! [0.83, 0.99]** again (TOMMY 19/20, LILY 19/20; the two failures three-robot samples that turned
-//! the couch the wrong way, 41° and 9°).
-//!
-//! Relocated to CAMEL it is **not** near complete: with `--model any --samples 60` (16:57 UTC,
-//! with the exact floor stick, the repeated graze and push-track's blade turn), 52/60 = 0.87
-//! [0.76, 0.93]: TOMMY 18/20, LILY 20/20, **CAMEL 14/20** (13:29 UTC, before those three: TOMMY
-//! 20/20, LILY 20/20, CAMEL 11/20). CAMEL has no sonar, which the protocol's search after a
-//! missed spin uses, and its spins land the blade's end on corners. Across all three models
-//! ASYNC-ONLINE's interval overlaps push-track's, so Figure 10's order holds for the ring robots
-//! the report ran it on, not across the TOMMY → CAMEL relocation.
+//! `mobot supermodularity async-online` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. Where it has failed on the ring robots, three robots
+//! turned the couch the wrong way. On CAMEL (`--model any`) it fails more often: its spins land
+//! the blade's end on corners, and without sonar it must find the couch again by touch.
 
 use mobot_circuits::{AsyncOnlineParams, async_online};
 use mobot_core::MotionError;

@@ -26,13 +26,11 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity graze`, 100 samples, TOMMY and LILY in turn):
-//! **93/100 = 0.93, 95 % interval [0.86, 0.97]** (TOMMY 47/50, LILY 46/50). Six of the seven
-//! failures have the second robot on the box: standing on the same face ahead, it closes the
-//! graze's switches (a "recontact" on a robot), or its echo ends the sonar's corner detector early
-//! (a pass-the-end report 300-600 mm short of the end); the seventh recontacted at the far
-//! corner itself, nearer the next face than its own. Without a second robot graze is right
-//! every time in this sample.
+//! `mobot supermodularity graze` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. The failures mostly have the second robot on the box:
+//! standing on the same face ahead, it closes the graze's switches (a "recontact" on a robot), or
+//! its echo ends the sonar's corner detector early (a pass-the-end report short of the end); a
+//! recontact at the far corner itself, nearer the next face than its own, fails too.
 
 use mobot_circuits::{GrazeParams, Grazed, Slide, graze};
 use mobot_sim::Pose;
@@ -48,7 +46,7 @@ pub const BOX: [f64; 2] = [0.6, 2.0];
 pub const LIMIT: f64 = 30.0;
 /// How much further along a recontact must be, metres.
 pub const FURTHER: f64 = 0.1;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 100;
 
 /// The space in words.

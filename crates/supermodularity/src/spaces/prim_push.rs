@@ -28,11 +28,10 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity prim-push`, 100 samples, TOMMY and LILY in
-//! turn): **42/100 = 0.42, 95 % interval [0.33, 0.52]** (TOMMY 23/50, LILY 19/50). Of the 58
-//! failures 55 turned the box the wrong way (17 of the pushes stalled, mostly against a second
-//! robot pushing from another face). With CAMEL too (`--model any --samples 150`): 60/150 =
-//! 0.40 [0.33, 0.48]; CAMEL alone 15/50. Not supermodular: about a coin toss, as Figure 5 says.
+//! `mobot supermodularity prim-push` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. Most failures turn the box the wrong way, some of them
+//! pushes that stalled against a second robot pushing from another face. Not supermodular: about a
+//! coin toss, as Figure 5 says.
 
 use mobot_circuits::{PushParams, prim_push};
 use mobot_core::Outcome;

@@ -22,17 +22,13 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity push-track`, 100 samples, TOMMY and LILY in
-//! turn): **74/100 = 0.74, 95 % interval [0.65, 0.82]** (TOMMY 39/50, LILY 35/50). Of the 26
-//! failures, 14 turned the box the *wrong* way by 10° or more, 10 of them from the right half of
-//! a long face: there the normal force lies right of the centre of friction and outweighs the
-//! drag, and the face turning under the held heading brings the push inside the friction cone,
-//! so the robot stops sliding (the instability mobot-circuits' ASYNC-ONLINE docs describe, and
-//! the case section 5.2.1's extra sensor is for); 9 ended in an impediment, mostly with a second
-//! robot pushing on another face; 3 turned the box clockwise by less than 5°. "Often
-//! supermodular". With CAMEL too (`--model any --samples 150`, 16:55 UTC, after push-track was
-//! transformed for the blade): 110/150 = 0.73 [0.66, 0.80]; TOMMY 38/50, LILY 39/50, CAMEL
-//! 33/50 (before the transformation CAMEL 29/50; see mobot-circuits' `tests/portability.rs`).
+//! `mobot supermodularity push-track` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. Many failures turn the box the *wrong* way, from the
+//! right half of a long face: there the normal force lies right of the centre of friction and
+//! outweighs the drag, and the face turning under the held heading brings the push inside the
+//! friction cone, so the robot stops sliding (the instability mobot-circuits' ASYNC-ONLINE docs
+//! describe, and the case section 5.2.1's extra sensor is for); others end in an impediment, mostly
+//! with a second robot pushing on another face. "Often supermodular".
 
 use mobot_circuits::{PushTrackParams, Rng, push_track};
 

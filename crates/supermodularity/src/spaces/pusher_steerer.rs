@@ -11,14 +11,14 @@
 //! arc, 1 m straight, for the box to settle behind the Steerer); relocating the protocol is:
 //!
 //! - the Pusher anywhere within ±150 mm of the middle of the trailing face (tests/steer.rs places
-//!   it 50-120 mm off and measured 20/20, and 10/20 at 120-200 mm), within ±5° of square, its
-//!   outline 0.5-30 mm off (its align closes the gap);
+//!   it 50-120 mm off, and measures 120-200 mm too), within ±5° of square, its outline 0.5-30 mm
+//!   off (its align closes the gap);
 //! - the path: an arc of radius 2-3 m through 30-60° to either side (shorter than the test's
 //!   2.5 m × 90°, so a sample costs under a minute of simulation);
 //! - the box: 500-800 mm deep, a 600-1200 mm face, 10-20 kg on μ_s 0.3-0.5, μ_c 0.1-0.9, its
 //!   centre of friction within a quarter of each side. Floor friction stops at the experiment's
 //!   98 N: the Pusher must push it plus the Steerer's 40 N brake within its own 180 N, and
-//!   heavier boxes are outside the protocol's domain (at 123 N tests/steer.rs measured 5/20);
+//!   heavier boxes are outside the protocol's domain (tests/steer.rs measures one at 123 N);
 //! - the model, both robots the same.
 //!
 //! # Specification
@@ -30,12 +30,10 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity pusher-steerer`, 40 samples, TOMMY and LILY in
-//! turn): **40/40 = 1.00, 95 % interval [0.91, 1.00]**: face errors at the end 0.9-8.3°, the
-//! box centre up to 440 mm off the Steerer's path on the way (it trails on the inside of the
-//! curve). The six Pusher placements beyond 120 mm (up to 145 mm) succeeded too, with face
-//! errors of 2.0-8.3°, near the bound: tests/steer.rs's 10/20 at 120-200 mm on its longer 90°
-//! arc is where this space's edge would be. Recovers from a poor placement, as Figure 11 says.
+//! `mobot supermodularity pusher-steerer` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. The box centre trails on the inside of the curve;
+//! tests/steer.rs's poorer placements on its longer 90° arc are where this space's edge would be.
+//! Recovers from a poor placement, as Figure 11 says.
 
 use mobot_circuits::{Path, PusherParams, SteerParams, pusher, steerer};
 use mobot_core::bus::Pose as CorePose;
@@ -49,7 +47,7 @@ use crate::spaces::Trial;
 
 /// The largest face error at the end, degrees.
 pub const MAX_FACE_ERROR_DEG: f64 = 10.0;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 40;
 
 /// The space in words.

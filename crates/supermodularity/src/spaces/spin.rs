@@ -25,13 +25,10 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity spin`, 100 samples, TOMMY and LILY in turn):
-//! **86/100 = 0.86, 95 % interval [0.78, 0.91]** (TOMMY 43/50, LILY 43/50). The failures sit at
-//! one edge of the space: all 14 start with the robot nearly straight out from the end (53-65°
-//! above the face's line): spin's fixed 180 mm run-on and 125° turn, made for a robot that has
-//! rolled round the corner, bring it back onto the corner or the face it left (once, at 63°, its
-//! three retries found nothing within 30 s); from 53-65° 13 of 27 succeed. From 15-52° it
-//! reacquired the next face every time. Successes touch the next face 13-103 mm from the corner.
+//! `mobot supermodularity spin` measures it; past figures and what failed are in
+//! docs/notes/supermodularity-history.md. The failures sit at one edge of the space, the robot
+//! starting nearly straight out from the end: spin's fixed 180 mm run-on and 125° turn, made for a
+//! robot that has rolled round the corner, bring it back onto the corner or the face it left.
 
 use mobot_circuits::{Slide, SpinParams, spin};
 use mobot_sim::Pose;
@@ -46,7 +43,7 @@ use crate::spaces::graze::sign;
 pub const BOX: [f64; 2] = [0.6, 1.2];
 /// Simulated seconds allowed.
 pub const LIMIT: f64 = 30.0;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 100;
 
 /// The space in words.

@@ -19,12 +19,11 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity spr`, 100 samples, TOMMY and LILY in turn):
-//! **47/100 = 0.47, 95 % interval [0.38, 0.57]** (TOMMY 24/50, LILY 23/50): prim-push's coin
-//! toss (42/100 on its own space), its interval overlapping prim-push's and below push-track's.
-//! Squaring up to the face does not choose the sign of the torque; where the robot stands does.
-//! 19 samples were still pushing at 20 s (a second robot pushing back through the box: SPR
-//! makes a stalled push again), which makes a sample dear (0.6 CPU-s on average).
+//! `mobot supermodularity spr` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. It is prim-push's coin toss: squaring up to the face does
+//! not choose the sign of the torque; where the robot stands does. A second robot pushing back
+//! through the box keeps a sample pushing to the time limit (SPR makes a stalled push again), which
+//! makes a sample dear.
 
 use mobot_circuits::{AlignParams, PushParams, spr};
 
@@ -40,7 +39,7 @@ pub const LIMIT: f64 = 20.0;
 pub const PUSH_MM: f64 = 300.0;
 /// The smallest clockwise rotation that counts as a torque of the intended sign, degrees.
 pub const TURN_DEG: f64 = 1.0;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 100;
 
 /// The space in words.

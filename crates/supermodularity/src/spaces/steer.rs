@@ -25,12 +25,10 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity steer`, 40 samples, TOMMY and LILY in turn):
-//! **40/40 = 1.00, 95 % interval [0.91, 1.00]**; the Steerer's largest true cross-track error
-//! in a run was 16-62 mm (mean of the runs' maxima 34 mm), 41 % of the bound at worst,
-//! on paths of 1.4-4.0 m. The bound is loose on purpose: on tests/steer.rs's 5.3 m and 15.24 m
-//! paths the dead-reckoning drift alone reaches 204 and 561 mm, and these shorter paths (kept
-//! short for the cost of a sample) leave it little room to grow.
+//! `mobot supermodularity steer` measures it; past figures are in
+//! docs/notes/supermodularity-history.md. The bound is loose on purpose: on tests/steer.rs's longer
+//! paths the dead-reckoning drift alone grows past it, and these shorter paths (kept short for the
+//! cost of a sample) leave it little room to grow.
 
 use mobot_sim::ROBOT_DIAMETER;
 
@@ -42,7 +40,7 @@ use crate::spaces::pusher_steerer::{Pair, draw_arc};
 
 /// The cross-track bound, metres: a robot radius.
 pub const MAX_CROSS: f64 = ROBOT_DIAMETER / 2.0;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 40;
 
 /// The space in words.

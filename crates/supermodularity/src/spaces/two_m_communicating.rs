@@ -8,20 +8,15 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity two-m-communicating`, 40 samples, TOMMY and LILY
-//! in turn): **27/40 = 0.68, 95 % interval [0.52, 0.80]** (TOMMY 16/20, LILY 11/20), against
-//! 2Mθ's 18/40 [0.31, 0.60] on the very same configurations: every sample 2Mθ passed the
-//! communicating pair passed too, and 9 more. It sent 48-106 kbit a run (mean 59 kbit). The
-//! intervals overlap at 40 samples, so the order between the two is suggested, not shown.
-//! Remeasured after the servo's anti-windup and 2Mθ's 150 mm step (19:28 UTC, the same
-//! command): **29/40 = 0.73 [0.57, 0.84]** (TOMMY 16/20, LILY 13/20) against 2Mθ's 19/40
-//! [0.33, 0.63]; the intervals still overlap.
+//! `mobot supermodularity two-m-communicating` measures it on 2Mθ's configurations, sample for
+//! sample; past figures are in docs/notes/supermodularity-history.md. At 40 samples the two
+//! intervals overlap, so the order between the two is suggested, not shown.
 
 use crate::model::Model;
 use crate::spaces::Trial;
 use crate::spaces::two_m_theta::{self, Team};
 
-/// Samples by default (2Mθ's). Measured 2026-12-12, seed 0: see the module docs.
+/// Samples by default (2Mθ's).
 pub const DEFAULT_SAMPLES: u64 = two_m_theta::DEFAULT_SAMPLES;
 
 /// The space in words.

@@ -29,24 +29,13 @@
 //!
 //! # Measured
 //!
-//! 2026-12-12, seed 0 (`mobot supermodularity two-m-theta`, 40 samples, TOMMY and LILY in
-//! turn): **18/40 = 0.45, 95 % interval [0.31, 0.60]** (TOMMY 12/20, LILY 6/20). With the
-//! centre of friction within the pair's ±130 mm window 15/21 succeed, beyond it 3/19 (the
-//! experiment, with the robots at ±300 mm and ±1°: 24/26 and 10/14). Of the 22 failures 12 turned
-//! the box away (55-60°: the steps along the face did not stop the turn), 5 were short of 3 m
-//! at 110 s (0.2-2.5 m done, the box turned 0-53°: the pair jammed), and 5 went the 3 m turned
-//! 5.0-9.7°, past the bound. Where the robots stand matters: an early trial of this
-//! space with headings up to ±5° and gaps up to 20 mm gave 1/6. 2Mθ is not near complete here,
-//! and is not fixed in this crate: the numbers are for the circuits' owners (issue 4).
-//!
-//! After issue 4's change to the protocol (a 150 mm step, the departure carried across a
-//! shift; the experiment went from 34/40 to 38/40), 2026-12-12 at 69ae077, the same command:
-//! **19/40 = 0.475, [0.33, 0.63]** (TOMMY 10/20, LILY 9/20): 10 turned away, 5 short of 3 m at
-//! 110 s, 6 went 3 m at 5.1-9.2°. Here the robots stand anywhere on their halves (their
-//! spacing varies) with headings within ±3°, so the pair's window and one step's reach vary
-//! with them, and the protocol's fixed step does not fit every draw. To rerun: `cargo build
-//! -p mobot-supermodularity --example explore`, then
-//! `$CARGO_TARGET_DIR/debug/examples/explore two-m-theta 40 2 ring 0`.
+//! `mobot supermodularity two-m-theta` measures it; past figures, and what an earlier draw of the
+//! space gave, are in docs/notes/supermodularity-history.md. Failures turn the box away (the steps
+//! along the face did not stop the turn), fall short of 3 m in time (the pair jammed), or go the
+//! 3 m turned past the bound. Here the robots stand anywhere on their halves (their spacing
+//! varies) with headings within ±3°, so the pair's window and one step's reach vary with them, and
+//! the protocol's fixed step does not fit every draw. 2Mθ is not near complete here, and is not
+//! fixed in this crate: the figures are for the circuits' owners (issue 4).
 
 use std::cell::Cell;
 use std::rc::Rc;
@@ -73,7 +62,7 @@ pub const MAX_HEADING_DEG: f64 = 5.0;
 pub const MAX_DRIFT: f64 = 0.15;
 /// Simulated seconds allowed.
 pub const LIMIT: f64 = 110.0;
-/// Samples by default. Measured 2026-12-12, seed 0, TOMMY and LILY in turn: see the module docs.
+/// Samples by default.
 pub const DEFAULT_SAMPLES: u64 = 40;
 
 /// The space in words.
