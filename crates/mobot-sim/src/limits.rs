@@ -6,11 +6,12 @@
 //! What the ranges are and why:
 //! - **Positions** ([`MAX_COORDINATE`]): every body's reference point (a robot's centre, an
 //!   object's frame origin), wall ends, path points and goal points lie within ±16 m of the
-//!   origin on each axis, at the start and during a run. The physics runs in f32, whose
-//!   resolution coarsens with the distance from the origin; `tests/world_range.rs` runs built-in
-//!   scenarios moved to the edge of this range and gets their outcome at home
-//!   (docs/notes/world-range.md has the measurements behind the choice). A body that leaves the
-//!   range during a run ends it with [`crate::BlowUpCause::OutOfRange`] ([`check_world`]).
+//!   origin on each axis at the start, and within [`RUN_MARGIN`] more during a run (a body
+//!   beyond it ends the run with [`crate::BlowUpCause::OutOfRange`], [`check_world`]). The
+//!   physics runs in f64 (the cores' odometry starts at zero where each robot starts);
+//!   `tests/world_range.rs` runs the built-in path following, two-robot push and two-robot
+//!   reorientation moved to the edge of this range and gets their outcome at home
+//!   (docs/notes/world-range.md has the measurements behind the choice).
 //! - **Headings** ([`MAX_HEADING`]): ten turns either way.
 //! - **Rates** ([`rates`]): physics 10 Hz to 100 kHz; control 10 Hz up to the physics rate,
 //!   which it must divide. A run stops at the first control tick at or after its timeout, so the
@@ -21,7 +22,7 @@
 //!   scenario files of at most [`MAX_FILE_BYTES`] (checked before parsing, so a huge file cannot
 //!   exhaust memory).
 
-use rapier2d::parry::bounding_volume::BoundingVolume;
+use rapier2d_f64::parry::bounding_volume::BoundingVolume;
 
 use crate::error::{BlowUp, BlowUpCause, SimError};
 use crate::world::{BodyId, BodyKind, World};
@@ -57,8 +58,9 @@ impl Range {
 /// Largest coordinate of a position, mm, on either axis (the world's valid range).
 pub const MAX_COORDINATE: f64 = 16_000.0;
 /// How far beyond [`MAX_COORDINATE`] a body may move during a run, mm (something placed at the
-/// edge must be able to move); beyond it the run ends ([`check_world`]).
-pub const RUN_MARGIN: f64 = 1000.0;
+/// edge must be able to move: robots reorienting a couch there circle up to 2 m past its
+/// centre); beyond it the run ends ([`check_world`]).
+pub const RUN_MARGIN: f64 = 4000.0;
 /// Largest heading, degrees, either way (ten turns).
 pub const MAX_HEADING: f64 = 3600.0;
 /// Physics steps per second.
@@ -328,7 +330,7 @@ pub fn overlap(
     let new_is_wall = probe.kind(new)? == BodyKind::Wall;
     let handles = |w: &World| -> Vec<_> { w.rapier().bodies.iter().map(|(h, _)| h).collect() };
     let (ours, theirs) = (handles(world), handles(probe));
-    let probe_colliders: Vec<&rapier2d::geometry::Collider> = probe.rapier().bodies[theirs[new.0]]
+    let probe_colliders: Vec<&rapier2d_f64::geometry::Collider> = probe.rapier().bodies[theirs[new.0]]
         .colliders()
         .iter()
         .map(|&c| &probe.rapier().colliders[c])
@@ -347,7 +349,7 @@ pub fn overlap(
                 if !aabb.intersects(b) {
                     continue;
                 }
-                let contact = rapier2d::parry::query::contact(
+                let contact = rapier2d_f64::parry::query::contact(
                     c.position(),
                     c.shape(),
                     p.position(),

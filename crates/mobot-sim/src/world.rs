@@ -1,7 +1,10 @@
-//! The top-down physical world: rapier2d plus distributed floor friction (SI units inside).
+//! The top-down physical world: rapier2d plus distributed floor friction (SI units inside). The
+//! physics runs in f64 (`rapier2d-f64`): in f32 a step's displacement is rounded to the
+//! coordinate's resolution, a bias that turns a pushed box metres from the origin
+//! (docs/notes/world-range.md).
 
-use rapier2d::math::{Pose as RPose, Vector as RVec};
-use rapier2d::prelude::*;
+use rapier2d_f64::math::{Pose as RPose, Vector as RVec};
+use rapier2d_f64::prelude::*;
 
 use crate::error::{BlowUp, BlowUpCause, SimError};
 use crate::friction::{CofDrift, FloorFriction, FrictionRegime, FrictionSolverParams};
@@ -305,8 +308,8 @@ fn finite2(what: &'static str, p: [f64; 2]) -> Result<[f64; 2], SimError> {
     }
 }
 
-fn v32(p: [f64; 2]) -> RVec {
-    RVec::new(p[0] as f32, p[1] as f32)
+fn vector(p: [f64; 2]) -> RVec {
+    RVec::new(p[0], p[1])
 }
 
 impl World {
@@ -334,9 +337,9 @@ impl World {
         // Recycled contacts may be up to 5 cm stale: far too coarse for millimetre pushing.
         p.contact_recycling = false;
         let (f, z) = config.contact_stiffness;
-        p.contact_softness = rapier2d::dynamics::SpringCoefficients::new(f as f32, z as f32);
+        p.contact_softness = rapier2d_f64::dynamics::SpringCoefficients::new(f, z);
         p.static_contact_softness =
-            rapier2d::dynamics::SpringCoefficients::new(2.0 * f as f32, z as f32);
+            rapier2d_f64::dynamics::SpringCoefficients::new(2.0 * f, z);
         let mut w = Self {
             physics,
             dt: 0.0,
@@ -369,7 +372,7 @@ impl World {
         }
         self.config.physics_hz = hz;
         self.dt = 1.0 / hz;
-        self.physics.integration_parameters.dt = self.dt as f32;
+        self.physics.integration_parameters.dt = self.dt;
         for b in self.bodies.iter_mut() {
             if let Some(m) = &b.robot {
                 let m = m.lock().unwrap_or_else(|e| e.into_inner());
@@ -519,14 +522,14 @@ impl World {
         }
 
         let rb = RigidBodyBuilder::dynamic()
-            .pose(RPose::new(v32([pose.x, pose.y]), pose.theta as f32))
+            .pose(RPose::new(vector([pose.x, pose.y]), pose.theta))
             // Sleeping would freeze a body our friction solve is holding; keep everything awake.
             .can_sleep(false)
-            .additional_mass_properties(MassProperties::new(v32(com), mass as f32, inertia as f32))
+            .additional_mass_properties(MassProperties::new(vector(com), mass, inertia))
             .build();
         let handle = self.physics.bodies.insert(rb);
         for piece in spec.shape.convex_pieces() {
-            let pts: Vec<RVec> = piece.iter().map(|p| v32(*p)).collect();
+            let pts: Vec<RVec> = piece.iter().map(|p| vector(*p)).collect();
             let c = ColliderBuilder::convex_hull(&pts)
                 .ok_or_else(|| invalid("shape", "degenerate convex piece"))?;
             self.attach(handle, c, mu_c);
@@ -559,12 +562,12 @@ impl World {
         let angle = libm::atan2(b[1] - a[1], b[0] - a[0]);
         let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
         let rb = RigidBodyBuilder::fixed()
-            .pose(RPose::new(v32(mid), angle as f32))
+            .pose(RPose::new(vector(mid), angle))
             .build();
         let handle = self.physics.bodies.insert(rb);
         self.attach(
             handle,
-            ColliderBuilder::cuboid((len / 2.0) as f32, (t / 2.0) as f32),
+            ColliderBuilder::cuboid(len / 2.0, t / 2.0),
             mu,
         );
         let id = self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]);
@@ -579,7 +582,7 @@ impl World {
     fn attach(&mut self, handle: RigidBodyHandle, collider: ColliderBuilder, mu: f64) {
         let c = collider
             .density(0.0)
-            .friction(mu as f32)
+            .friction(mu)
             .friction_combine_rule(CoefficientCombineRule::Min)
             .restitution(0.0)
             .restitution_combine_rule(CoefficientCombineRule::Min)
@@ -603,11 +606,11 @@ impl World {
         finite2("position", position)?;
         // Velocity-based kinematic: infinite mass, follows its commanded velocity whatever the load.
         let rb = RigidBodyBuilder::kinematic_velocity_based()
-            .translation(v32(position))
+            .translation(vector(position))
             .can_sleep(false)
             .build();
         let handle = self.physics.bodies.insert(rb);
-        self.attach(handle, ColliderBuilder::ball(r as f32), mu);
+        self.attach(handle, ColliderBuilder::ball(r), mu);
         Ok(self.push_body(name, BodyKind::Pusher, handle, None, 0.0, 0.0, [0.0; 2]))
     }
 
@@ -625,19 +628,19 @@ impl World {
         spec.validate().map_err(|r| invalid("robot spec", r))?;
         check_pose(pose)?;
         let rb = RigidBodyBuilder::dynamic()
-            .pose(RPose::new(v32([pose.x, pose.y]), pose.theta as f32))
+            .pose(RPose::new(vector([pose.x, pose.y]), pose.theta))
             .can_sleep(false)
             .additional_mass_properties(MassProperties::new(
                 RVec::ZERO,
-                spec.mass as f32,
-                spec.inertia as f32,
+                spec.mass,
+                spec.inertia,
             ))
             .build();
         let handle = self.physics.bodies.insert(rb);
         let c = match spec.chassis {
-            Chassis::Disc { radius } => ColliderBuilder::ball(radius as f32),
+            Chassis::Disc { radius } => ColliderBuilder::ball(radius),
             Chassis::Rectangle { length, width } => {
-                ColliderBuilder::cuboid((length / 2.0) as f32, (width / 2.0) as f32)
+                ColliderBuilder::cuboid(length / 2.0, width / 2.0)
             }
         };
         self.attach(handle, c, spec.surface_friction);
@@ -731,9 +734,9 @@ impl World {
                         };
                         let bearing = u.bearing + f * sonar.beam_width;
                         let (sb, cb) = (libm::sin(bearing), libm::cos(bearing));
-                        let ray = Ray::new(v32(to_world(u.origin)), v32(rot([cb, sb])));
+                        let ray = Ray::new(vector(to_world(u.origin)), vector(rot([cb, sb])));
                         self.physics
-                            .cast_ray(&ray, sonar.max_range as f32, true, filter)
+                            .cast_ray(&ray, sonar.max_range, true, filter)
                             .map(|(_, toi)| toi as f64)
                             // Echoes inside the blanking range are lost, not the ones behind.
                             .filter(|&r| r >= sonar.min_range)
@@ -760,7 +763,7 @@ impl World {
         let rays = spec.switches.iter().map(|sw| {
             let o = to_world(sw.base);
             let d = rot(sw.direction);
-            (Ray::new(v32(o), v32(d)), sw.travel)
+            (Ray::new(vector(o), vector(d)), sw.travel)
         });
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for (ray, travel) in rays.clone() {
@@ -779,8 +782,8 @@ impl World {
         // The tree holds the AABBs of the step's start; bodies move far less than this a step.
         const MARGIN: f64 = 0.05;
         let aabb = Aabb::new(
-            v32([lo[0] - MARGIN, lo[1] - MARGIN]),
-            v32([hi[0] + MARGIN, hi[1] + MARGIN]),
+            vector([lo[0] - MARGIN, lo[1] - MARGIN]),
+            vector([hi[0] + MARGIN, hi[1] + MARGIN]),
         );
         let query = self.physics.query_pipeline_with_filter(filter);
         let mut near: [Option<&Collider>; 8] = [None; 8];
@@ -791,7 +794,7 @@ impl World {
                 return rays
                     .enumerate()
                     .filter(|(_, (ray, travel))| {
-                        query.cast_ray(ray, *travel as f32, true).is_some()
+                        query.cast_ray(ray, *travel, true).is_some()
                     })
                     .fold(BumperMask::NONE, |m, (k, _)| BumperMask(m.0 | (1 << k)));
             }
@@ -810,7 +813,7 @@ impl World {
             if !co.shape().is_convex() {
                 continue;
             }
-            let proj = co.shape().project_point(co.position(), v32(centre), true);
+            let proj = co.shape().project_point(co.position(), vector(centre), true);
             let c = [proj.point.x as f64, proj.point.y as f64];
             let n = [centre[0] - c[0], centre[1] - c[1]];
             let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
@@ -818,7 +821,7 @@ impl World {
                 *t = Some((c, [n[0] / len, n[1] / len]));
             }
         }
-        /// Slack for f32 geometry: a switch this close to the tangent line is cast anyway.
+        /// Slack for rounding in the geometry: a switch this close to the tangent line is cast anyway.
         const SLACK: f64 = 1e-4;
         rays.enumerate()
             .filter(|(_, (ray, travel))| {
@@ -832,7 +835,7 @@ impl World {
                         }
                     }
                     co.shape()
-                        .cast_ray(co.position(), ray, *travel as f32, true)
+                        .cast_ray(co.position(), ray, *travel, true)
                         .is_some()
                 })
             })
@@ -851,7 +854,7 @@ impl World {
         }
         let h = b.handle;
         // Not validated here on purpose: a non-finite command is caught by `step` as a blow-up.
-        self.physics.bodies[h].set_linvel(v32(v), true);
+        self.physics.bodies[h].set_linvel(vector(v), true);
         Ok(())
     }
 
@@ -909,8 +912,8 @@ impl World {
         let lin = [v.vx - v.omega * d[1], v.vy + v.omega * d[0]];
         let h = b.handle;
         let rb = &mut self.physics.bodies[h];
-        rb.set_linvel(v32(lin), true);
-        rb.set_angvel(v.omega as f32, true);
+        rb.set_linvel(vector(lin), true);
+        rb.set_angvel(v.omega, true);
         Ok(())
     }
 
@@ -921,7 +924,7 @@ impl World {
         let b = self.body(id)?;
         let h = b.handle;
         self.physics.bodies[h]
-            .set_position(RPose::new(v32([pose.x, pose.y]), pose.theta as f32), true);
+            .set_position(RPose::new(vector([pose.x, pose.y]), pose.theta), true);
         let r = *self.physics.bodies[h].rotation();
         let b = self.body_mut(id)?;
         let now = [r.cos() as f64, r.sin() as f64];
@@ -1181,8 +1184,8 @@ impl World {
             ];
             let wl = [c * out[0] - s * out[1], s * out[0] + c * out[1]];
             if out != v_n {
-                rb.set_linvel(v32(wl), true);
-                rb.set_angvel(out[2] as f32, true);
+                rb.set_linvel(vector(wl), true);
+                rb.set_angvel(out[2], true);
             }
             let (lv, av) = (rb.linvel(), rb.angvel());
             b.v_before = [lv.x as f64, lv.y as f64, av as f64];
@@ -1199,8 +1202,8 @@ impl World {
             let vel = [v.x as f64, v.y as f64, rb.angvel() as f64];
             let ext = [b.force[0], b.force[1], b.torque];
             let out = m.actuate(heading, vel, ext, b.contact_dv, dt, g);
-            rb.set_linvel(v32([out[0], out[1]]), true);
-            rb.set_angvel(out[2] as f32, true);
+            rb.set_linvel(vector([out[0], out[1]]), true);
+            rb.set_angvel(out[2], true);
             let lv = rb.linvel();
             b.v_before = [lv.x as f64, lv.y as f64, rb.angvel() as f64];
         }

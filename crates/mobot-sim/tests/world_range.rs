@@ -63,27 +63,19 @@ fn the_path_following_scenario_holds_at_the_edge_of_the_range() {
     holds_at_the_edge("pusher-steerer-path", 0);
 }
 
-/// Two robots balancing one push (2Mθ, ASYNC-ONLINE) are more sensitive to the f32 resolution
-/// than steering: measured, they hold moved by 3 m (docs/notes/world-range.md), not at the
-/// range's edge. This pins what is proven for them.
+/// Two robots balancing one push are the most sensitive to the physics' resolution: in f32 they
+/// failed from 4 m out (docs/notes/world-range.md).
 #[test]
-fn two_robot_pushes_hold_moved_by_three_metres() {
-    for name in ["push-straight", "couch-reorient"] {
-        let text = builtin(name).unwrap().toml;
-        for seed in [0, 1] {
-            let home = outcome(text, seed);
-            for d in [3000.0, -3000.0] {
-                let moved = outcome(&translated(text, d, d), seed);
-                assert!(
-                    moved.0,
-                    "{name} seed {seed} moved by {d} mm fails: {moved:?}"
-                );
-                assert!(
-                    (moved.1 - home.1).abs() <= 1.0,
-                    "{name} seed {seed}: {moved:?} vs {home:?}"
-                );
-            }
-        }
+fn a_two_robot_push_holds_at_the_edge_of_the_range() {
+    for seed in [0, 1] {
+        holds_at_the_edge("push-straight", seed);
+    }
+}
+
+#[test]
+fn a_two_robot_reorientation_holds_at_the_edge_of_the_range() {
+    for seed in [0, 1] {
+        holds_at_the_edge("couch-reorient", seed);
     }
 }
 
@@ -92,7 +84,7 @@ fn a_robot_that_drives_out_of_the_range_ends_the_run() {
     let edge = MAX_COORDINATE - 300.0;
     let text = format!(
         "name = \"away\"\n[[robot]]\nname = \"lily\"\nmodel = \"lily\"\n\
-         pose = [{edge}, 0.0, 0.0]\nprogram = \"align\"\n[robot.params]\nreach = 3000.0\n"
+         pose = [{edge}, 0.0, 0.0]\nprogram = \"align\"\n[robot.params]\nreach = 6000.0\n"
     );
     let mut s = Session::from_text("away.toml", &text, None).unwrap();
     match s.run() {

@@ -409,13 +409,18 @@ mod tests {
             .add_robot("r", &mobot_sim::RobotSpec::tommy(), pose)
             .unwrap();
         run.spawn(robot, |r| async move {
-            r.translate().vel(300.0).by(5000.0).await.map(|_| ())
+            r.translate()
+                .vel(300.0)
+                .by((mobot_sim::limits::RUN_MARGIN + 1000.0) as f32)
+                .await
+                .map(|_| ())
         })
         .unwrap();
-        // 1.2 m to the end of the margin at 300 mm/s: out of range after about 4 s.
-        assert!(!run_until(&mut run, 20.0, |_| false));
+        // 0.2 m plus the margin to its end at 300 mm/s: out of range after about that long.
+        let expected = (0.2 + mobot_sim::limits::RUN_MARGIN / 1000.0) / 0.3;
+        assert!(!run_until(&mut run, 2.0 * expected + 10.0, |_| false));
         let t = run.world().time();
-        assert!(t > 3.0 && t < 8.0, "ended at {t} s");
+        assert!(t > expected && t < expected + 4.0, "ended at {t} s, expected about {expected} s");
     }
 
     #[test]

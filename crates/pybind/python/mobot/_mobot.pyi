@@ -147,8 +147,8 @@ class World:
 
     Every argument is checked as a scenario file's value is (the same checks, in Rust), and a
     bad one raises ``InvalidArgument`` (a ``ValueError``) naming it: positions within ±16,000 mm
-    of the origin on each axis (the range in which the f32 physics is valid; a body that moves
-    more than 1,000 mm beyond it ends the run with ``SimulationError``), headings within ±3,600°,
+    of the origin on each axis (the range tests prove the physics right in; a body that moves
+    more than 4,000 mm beyond it ends the run with ``SimulationError``), headings within ±3,600°,
     ``physics_hz`` 10 to 100,000, ``control_hz`` 10 up to ``physics_hz`` and dividing it, masses
     0.001 to 10,000 kg, sizes 1 to 100,000 mm, friction 0 to 5, polygons of at most 256 points,
     at most 1,000 bodies, ``seed`` 0 to 2**64 - 1; a body that overlaps another at the start is
