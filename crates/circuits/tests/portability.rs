@@ -12,11 +12,11 @@
 //! - push-track (`push_track_runs_on_every_model`, seeds 0-19): from up to ±300 mm along a 20 kg
 //!   box's 1200 mm face; success is a contact break at the face's left end with the box turned
 //!   clockwise. Asserted: at least 95 % on each model.
-//! - ASYNC-ONLINE (`async_online_turns_the_couch_clockwise_on_two_camels_too`, seeds 0-9, 300 s):
+//! - ASYNC-ONLINE (`async_online_turns_the_couch_clockwise_on_two_camels_too`, seeds 0-19, 300 s):
 //!   tests/async_online.rs's couch with two TOMMYs holding the heading (`retrack = 0`), two
-//!   TOMMYs with the default (tracking the face) and two CAMELs. Asserted: on each, at least 9 of
-//!   10 runs turn the couch clockwise and at least 9 (TOMMY) or 6 (CAMEL) by a quarter turn or
-//!   more; two CAMELs turn it at least 0.2 as far as two TOMMYs holding the heading, on average.
+//!   TOMMYs with the default (tracking the face) and two CAMELs. Asserted: on each, at least 90 %
+//!   of the runs turn the couch clockwise and at least 90 % (TOMMY) or 60 % (CAMEL) by a quarter
+//!   turn or more; two CAMELs turn it at least 0.2 as far as two TOMMYs holding the heading, on average.
 //!   A blade cannot track the face: pushing at an angle it touches with its end switch only,
 //!   whose bearing is the same whatever the face's angle, so CAMEL's runs are the held heading's
 //!   either way, and the ratio to TOMMYs tracking the face is printed, not asserted. On CAMEL the
@@ -285,9 +285,12 @@ fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u3
 /// A turn that counts as reorienting the couch in 300 s, degrees.
 const QUARTER_TURN: f64 = 90.0;
 
-/// ASYNC-ONLINE on two CAMELs, seeds 0-9, 300 s, beside two TOMMYs in the same scene: the same
-/// protocol turns the couch clockwise on both models in at least 9 of 10 runs, by a quarter
-/// turn or more in at least 9 of 10 on TOMMY and 6 of 10 on CAMEL, and two CAMELs
+/// Runs of each model in the ASYNC-ONLINE comparison (seeds 0 to `COUCH_RUNS` - 1).
+const COUCH_RUNS: u64 = 20;
+
+/// ASYNC-ONLINE on two CAMELs, seeds 0-19, 300 s, beside two TOMMYs in the same scene: the same
+/// protocol turns the couch clockwise on both models in at least 90 % of the runs, by a quarter
+/// turn or more in at least 90 % on TOMMY and 60 % on CAMEL, and two CAMELs
 /// turn it at least a fifth as far as two TOMMYs on average with the report's held heading. The
 /// default tracks the face, which a blade cannot (see the module docs): against TOMMYs doing so
 /// the ratio is printed, not asserted.
@@ -306,7 +309,7 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
             let handles: Vec<_> = (0..2u64)
                 .map(|k| {
                     s.spawn(move || {
-                        (0..10u64)
+                        (0..COUCH_RUNS)
                             .filter(|seed| seed % 2 == k)
                             .map(|seed| (seed, couch_once(spec, retrack, seed, limit)))
                             .collect::<Vec<_>>()
@@ -326,6 +329,9 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         }
         let clockwise = runs.iter().filter(|(_, (t, _))| *t > 0.0).count();
         let far = runs.iter().filter(|(_, (t, _))| *t >= QUARTER_TURN).count();
+        let n = runs.len();
+        let [at_all, quarter] = [0.9, if spec.model == "CAMEL" { 0.6 } else { 0.9 }]
+            .map(|rate| (rate * n as f64).round() as usize);
         let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / runs.len() as f64;
         println!(
             "ASYNC-ONLINE, two {}s{how}, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
@@ -341,20 +347,19 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
             runs.len(),
             far,
             &format!(
-                "turned the couch ≥ {QUARTER_TURN}° clockwise (asserted: {} in 10; {clockwise}/10 clockwise at all); mean {mean:.0}° ({:.2}°/s)",
-                if spec.model == "CAMEL" { 6 } else { 9 },
+                "turned the couch ≥ {QUARTER_TURN}° clockwise (asserted: {quarter} in {n}; {clockwise}/{n} clockwise at all); mean {mean:.0}° ({:.2}°/s)",
                 mean / limit
             ),
             "section 7: the same protocol on every robot (CAMEL's push-track transformed for its blade)",
         );
         assert!(
-            clockwise >= 9,
-            "ASYNC-ONLINE on two {}s{how} turned the couch clockwise in only {clockwise}/10 runs",
+            clockwise >= at_all,
+            "ASYNC-ONLINE on two {}s{how} turned the couch clockwise in only {clockwise}/{n} runs",
             spec.model
         );
         assert!(
-            far >= if spec.model == "CAMEL" { 6 } else { 9 },
-            "ASYNC-ONLINE on two {}s{how} turned the couch {QUARTER_TURN}° in only {far}/10 runs",
+            far >= quarter,
+            "ASYNC-ONLINE on two {}s{how} turned the couch {QUARTER_TURN}° in only {far}/{n} runs",
             spec.model
         );
         means.push(mean);
