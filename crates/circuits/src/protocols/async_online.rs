@@ -89,25 +89,10 @@
 //!
 //! # Measured
 //!
-//! tests/async_online.rs, a 1830 × 760 mm couch of 20-30 kg, TOMMYs from random starting
-//! contacts, seeds 0-19, under floor friction with an exact stick: two robots turn it 1080°
-//! clockwise in 20/20 runs (mean 340 s; with the report's held heading, `retrack = 0`, also
-//! 20/20 but mean 643 s, at most 885 s); with one of the two halted at 60 s the other turns it
-//! on by 90° or more in 19/20 (mean 447° in 300 s; held heading 20/20, mean 324°). Rate against
-//! the robot count (seeds 0-9, 300 s): 1 robot 2.86°/s, 2 robots 3.19, 3 robots 2.27, 4 robots
-//! 2.06 (held heading: 1.63, 1.61, 1.39, 1.08). So two robots beat one, as section 7 has it
-//! ("perhaps at a faster rate"), but **three and four are slower than two**. Not because one
-//! robot already pushes the couch at full speed (while two push the goal's way at once it turns
-//! at 6.9°/s, against 3.5 while one does), but because the others keep each robot from pushing:
-//! alone a robot pushes 89 % of the time, among 2, 3, 4 robots 46 %, 26 %, 18 %. With 3 and 4
-//! the loss that grows is robots meeting robots: a spin or a sonar search that lands on another
-//! robot, whose round rim align cannot square up to ([`AsyncStep::Unaligned`]: 29 % and 21 % of
-//! program time), and robots touching robots 23 % and 20 % of the time. Twenty other changes
-//! against that were measured (eighteen with the held heading, two on top of tracking the face)
-//! and none made 3 or 4 robots faster than 2 (the figures in tests/async_online.rs), so none of
-//! them is here. Nor is section 7's workspace claim
-//! reproduced: the couch's centre goes at most 2.85 m from its start with one robot, 2.75, 2.92
-//! and 3.04 m with 2, 3, 4 (means).
+//! tests/async_online.rs measures it (couches of 20-30 kg from random starting contacts, one to
+//! four robots, one halted mid-run), tests/portability.rs on CAMEL; their rows in EXPERIMENTS.md
+//! say what each asserts. Past figures, the robot-count analysis and the twenty changes tried
+//! against it are in docs/notes/circuits-history.md.
 //!
 //! # Stopping
 //!

@@ -62,24 +62,11 @@
 //! and its path starts where it stands. A [`Path`] holds at most
 //! [`MAX_PATH_POINTS`](crate::steer::MAX_PATH_POINTS) points.
 //!
-//! # Measured (tests/steer.rs, tests/pusher_steerer.rs; 20 seeds each unless said)
+//! # Measured
 //!
-//! - 90° arc, 2.5 m radius, Pusher placed 50-120 mm off the middle: 20/20 end with the box's
-//!   faces within 10° of perpendicular to the path (0.2°-6.5°); placed on the wrong side, the
-//!   Pusher first turns the box the wrong way by up to 7.2° and recovers (Figure 11).
-//! - The same arc with the Pusher 120-200 mm off the middle: 19/20 (with the Steerer's brake at
-//!   40 N instead of 50 N, 9/20: see [`steer`](mod@crate::steer) for the moment balance).
-//! - 15.24 m curving path (10 seeds): 10/10; ground-truth cross-track of the box centre max
-//!   515 mm, RMS 119 mm, almost all of it the Steerer's dead-reckoning drift.
-//! - Three more boxes (10-25 kg, 600-1200 mm faces, centre of friction off by up to 150 mm), the
-//!   same code and settings: 60/60.
-//! - Back-and-fill by role trading, 2 m forward then 2 m back: 20/20, each robot trading exactly
-//!   once.
-//!
-//! Limits found: the Pusher must push the floor friction plus the Steerer's 50 N brake within
-//! its own force limit (180 N on TOMMY); with the brake at 60 N, 20/20 far placements succeed
-//! but back-and-fill fails in 9/20 (the new Pusher stalls for good early in leg 1); a
-//! free-rolling Steerer (`Compliance::Free`) does not steer at all (0/20).
+//! tests/steer.rs and tests/pusher_steerer.rs measure it (arcs, the 50 ft path, paths drawn at
+//! random, other boxes, back-and-fill); their rows in EXPERIMENTS.md say what each asserts. Past
+//! figures, and the brake's limits found on the way, are in docs/notes/circuits-history.md.
 
 use core::convert::Infallible;
 
