@@ -330,7 +330,8 @@ pub fn overlap(
     let new_is_wall = probe.kind(new)? == BodyKind::Wall;
     let handles = |w: &World| -> Vec<_> { w.rapier().bodies.iter().map(|(h, _)| h).collect() };
     let (ours, theirs) = (handles(world), handles(probe));
-    let probe_colliders: Vec<&rapier2d_f64::geometry::Collider> = probe.rapier().bodies[theirs[new.0]]
+    let probe_colliders: Vec<&rapier2d_f64::geometry::Collider> = probe.rapier().bodies
+        [theirs[new.0]]
         .colliders()
         .iter()
         .map(|&c| &probe.rapier().colliders[c])
@@ -357,7 +358,7 @@ pub fn overlap(
                     0.0,
                 );
                 if let Ok(Some(k)) = contact {
-                    deepest = deepest.max(-(k.dist as f64));
+                    deepest = deepest.max(-k.dist);
                 }
             }
         }

@@ -338,8 +338,7 @@ impl World {
         p.contact_recycling = false;
         let (f, z) = config.contact_stiffness;
         p.contact_softness = rapier2d_f64::dynamics::SpringCoefficients::new(f, z);
-        p.static_contact_softness =
-            rapier2d_f64::dynamics::SpringCoefficients::new(2.0 * f, z);
+        p.static_contact_softness = rapier2d_f64::dynamics::SpringCoefficients::new(2.0 * f, z);
         let mut w = Self {
             physics,
             dt: 0.0,
@@ -467,7 +466,7 @@ impl World {
             force: [0.0; 2],
             torque: 0.0,
             turned: 0.0,
-            last_rot: [rot.cos() as f64, rot.sin() as f64],
+            last_rot: [rot.cos(), rot.sin()],
             robot: None,
             schedule: SenseSchedule::default(),
             outline: Vec::new(),
@@ -565,11 +564,7 @@ impl World {
             .pose(RPose::new(vector(mid), angle))
             .build();
         let handle = self.physics.bodies.insert(rb);
-        self.attach(
-            handle,
-            ColliderBuilder::cuboid(len / 2.0, t / 2.0),
-            mu,
-        );
+        self.attach(handle, ColliderBuilder::cuboid(len / 2.0, t / 2.0), mu);
         let id = self.push_body(name, BodyKind::Wall, handle, None, 0.0, 0.0, [0.0; 2]);
         let (hx, hy) = (len / 2.0, t / 2.0);
         self.bodies[id.0].outline = vec![[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]];
@@ -630,11 +625,7 @@ impl World {
         let rb = RigidBodyBuilder::dynamic()
             .pose(RPose::new(vector([pose.x, pose.y]), pose.theta))
             .can_sleep(false)
-            .additional_mass_properties(MassProperties::new(
-                RVec::ZERO,
-                spec.mass,
-                spec.inertia,
-            ))
+            .additional_mass_properties(MassProperties::new(RVec::ZERO, spec.mass, spec.inertia))
             .build();
         let handle = self.physics.bodies.insert(rb);
         let c = match spec.chassis {
@@ -700,9 +691,9 @@ impl World {
             let mut m = module.lock().unwrap_or_else(|e| e.into_inner());
             let rb = &self.physics.bodies[b.handle];
             let t = rb.translation();
-            let (tx, ty) = (t.x as f64, t.y as f64);
+            let (tx, ty) = (t.x, t.y);
             let r = rb.rotation();
-            let (c, s) = (r.cos() as f64, r.sin() as f64);
+            let (c, s) = (r.cos(), r.sin());
             let to_world = |p: [f64; 2]| [tx + c * p[0] - s * p[1], ty + s * p[0] + c * p[1]];
             let rot = |d: [f64; 2]| [c * d[0] - s * d[1], s * d[0] + c * d[1]];
             let filter = QueryFilter::default()
@@ -737,7 +728,7 @@ impl World {
                         let ray = Ray::new(vector(to_world(u.origin)), vector(rot([cb, sb])));
                         self.physics
                             .cast_ray(&ray, sonar.max_range, true, filter)
-                            .map(|(_, toi)| toi as f64)
+                            .map(|(_, toi)| toi)
                             // Echoes inside the blanking range are lost, not the ones behind.
                             .filter(|&r| r >= sonar.min_range)
                     })
@@ -768,10 +759,7 @@ impl World {
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for (ray, travel) in rays.clone() {
             for t in [0.0, travel] {
-                let p = [
-                    ray.origin.x as f64 + t * ray.dir.x as f64,
-                    ray.origin.y as f64 + t * ray.dir.y as f64,
-                ];
+                let p = [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y];
                 lo = [lo[0].min(p[0]), lo[1].min(p[1])];
                 hi = [hi[0].max(p[0]), hi[1].max(p[1])];
             }
@@ -793,9 +781,7 @@ impl World {
                 // A crowd: fall back to a full query per ray.
                 return rays
                     .enumerate()
-                    .filter(|(_, (ray, travel))| {
-                        query.cast_ray(ray, *travel, true).is_some()
-                    })
+                    .filter(|(_, (ray, travel))| query.cast_ray(ray, *travel, true).is_some())
                     .fold(BumperMask::NONE, |m, (k, _)| BumperMask(m.0 | (1 << k)));
             }
             near[count] = Some(co);
@@ -813,7 +799,9 @@ impl World {
             if !co.shape().is_convex() {
                 continue;
             }
-            let proj = co.shape().project_point(co.position(), vector(centre), true);
+            let proj = co
+                .shape()
+                .project_point(co.position(), vector(centre), true);
             let c = [proj.point.x as f64, proj.point.y as f64];
             let n = [centre[0] - c[0], centre[1] - c[1]];
             let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
@@ -827,9 +815,9 @@ impl World {
             .filter(|(_, (ray, travel))| {
                 near[..count].iter().flatten().zip(&tangent).any(|(co, t)| {
                     if let Some((c, n)) = t {
-                        let o = [ray.origin.x as f64 - c[0], ray.origin.y as f64 - c[1]];
+                        let o = [ray.origin.x - c[0], ray.origin.y - c[1]];
                         let ahead = o[0] * n[0] + o[1] * n[1];
-                        let towards = -(ray.dir.x as f64 * n[0] + ray.dir.y as f64 * n[1]);
+                        let towards = -(ray.dir.x * n[0] + ray.dir.y * n[1]);
                         if ahead - travel * towards.max(0.0) > SLACK {
                             return false;
                         }
@@ -864,9 +852,9 @@ impl World {
         let t = rb.translation();
         let r = rb.rotation();
         Ok(Pose {
-            x: t.x as f64,
-            y: t.y as f64,
-            theta: libm::atan2(r.sin() as f64, r.cos() as f64),
+            x: t.x,
+            y: t.y,
+            theta: libm::atan2(r.sin(), r.cos()),
         })
     }
 
@@ -886,19 +874,19 @@ impl World {
         let b = self.body(id)?;
         let rb = &self.physics.bodies[b.handle];
         let v = rb.linvel();
-        let w = rb.angvel() as f64;
+        let w = rb.angvel();
         // rapier's linvel is the centre of mass's; shift it to the reference point.
         let d = self.com_offset_world(b, rb);
         Ok(Twist {
-            vx: v.x as f64 + w * d[1],
-            vy: v.y as f64 - w * d[0],
+            vx: v.x + w * d[1],
+            vy: v.y - w * d[0],
             omega: w,
         })
     }
 
     fn com_offset_world(&self, b: &Body, rb: &RigidBody) -> [f64; 2] {
         let r = rb.rotation();
-        let (c, s) = (r.cos() as f64, r.sin() as f64);
+        let (c, s) = (r.cos(), r.sin());
         [c * b.com[0] - s * b.com[1], s * b.com[0] + c * b.com[1]]
     }
 
@@ -923,11 +911,10 @@ impl World {
         check_pose(pose)?;
         let b = self.body(id)?;
         let h = b.handle;
-        self.physics.bodies[h]
-            .set_position(RPose::new(vector([pose.x, pose.y]), pose.theta), true);
+        self.physics.bodies[h].set_position(RPose::new(vector([pose.x, pose.y]), pose.theta), true);
         let r = *self.physics.bodies[h].rotation();
         let b = self.body_mut(id)?;
-        let now = [r.cos() as f64, r.sin() as f64];
+        let now = [r.cos(), r.sin()];
         let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
         // The body did turn: the unwrapped rotation takes the teleport's turn too.
         b.turned += libm::atan2(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
@@ -1011,11 +998,8 @@ impl World {
         let rb = &self.physics.bodies[self.body(id)?.handle];
         let t = rb.translation();
         let r = rb.rotation();
-        let (c, s) = (r.cos() as f64, r.sin() as f64);
-        Ok([
-            t.x as f64 + c * p[0] - s * p[1],
-            t.y as f64 + s * p[0] + c * p[1],
-        ])
+        let (c, s) = (r.cos(), r.sin());
+        Ok([t.x + c * p[0] - s * p[1], t.y + s * p[0] + c * p[1]])
     }
 
     /// The regime the floor-friction solve used on an object in the last step.
@@ -1102,14 +1086,14 @@ impl World {
                 });
             }
             // Squared: the check runs twice a step for every body, and hypot is costly.
-            let (vx, vy) = (v.x as f64, v.y as f64);
+            let (vx, vy) = (v.x, v.y);
             if vx * vx + vy * vy > self.config.max_speed * self.config.max_speed {
                 return fail(BlowUpCause::RunawaySpeed {
                     speed: libm::hypot(vx, vy),
                     limit: self.config.max_speed,
                 });
             }
-            let spin = (w as f64).abs();
+            let spin = w.abs();
             // Also a blow-up: a quarter turn or more in one step, near where the unwrapped rotation
             // (`turned`) could no longer count.
             let spin_limit = self
@@ -1156,9 +1140,9 @@ impl World {
             fr.advance_drift(dt);
             let rb = &mut self.physics.bodies[b.handle];
             let r = rb.rotation();
-            let (c, s) = (r.cos() as f64, r.sin() as f64);
+            let (c, s) = (r.cos(), r.sin());
             let v = rb.linvel();
-            let (vx, vy, w) = (v.x as f64, v.y as f64, rb.angvel() as f64);
+            let (vx, vy, w) = (v.x, v.y, rb.angvel());
             // Body frame: rotate world vectors by −θ.
             let to_body = |x: f64, y: f64| [c * x + s * y, -s * x + c * y];
             let lin = to_body(vx, vy);
@@ -1188,7 +1172,7 @@ impl World {
                 rb.set_angvel(out[2], true);
             }
             let (lv, av) = (rb.linvel(), rb.angvel());
-            b.v_before = [lv.x as f64, lv.y as f64, av as f64];
+            b.v_before = [lv.x, lv.y, av];
         }
         for b in self.bodies.iter_mut() {
             let Some(module) = &b.robot else {
@@ -1197,15 +1181,15 @@ impl World {
             let mut m = module.lock().unwrap_or_else(|e| e.into_inner());
             let rb = &mut self.physics.bodies[b.handle];
             let r = rb.rotation();
-            let heading = [r.cos() as f64, r.sin() as f64];
+            let heading = [r.cos(), r.sin()];
             let v = rb.linvel();
-            let vel = [v.x as f64, v.y as f64, rb.angvel() as f64];
+            let vel = [v.x, v.y, rb.angvel()];
             let ext = [b.force[0], b.force[1], b.torque];
             let out = m.actuate(heading, vel, ext, b.contact_dv, dt, g);
             rb.set_linvel(vector([out[0], out[1]]), true);
             rb.set_angvel(out[2], true);
             let lv = rb.linvel();
-            b.v_before = [lv.x as f64, lv.y as f64, rb.angvel() as f64];
+            b.v_before = [lv.x, lv.y, rb.angvel()];
         }
         self.physics.step();
         self.steps += 1;
@@ -1232,7 +1216,7 @@ impl World {
             if b.robot.is_some() || b.friction.is_some() {
                 let rb = &self.physics.bodies[b.handle];
                 let (lv, av) = (rb.linvel(), rb.angvel());
-                let after = [lv.x as f64, lv.y as f64, av as f64];
+                let after = [lv.x, lv.y, av];
                 b.contact_dv = [
                     after[0] - b.v_before[0],
                     after[1] - b.v_before[1],
@@ -1240,7 +1224,7 @@ impl World {
                 ];
             }
             let r = self.physics.bodies[b.handle].rotation();
-            let now = [r.cos() as f64, r.sin() as f64];
+            let now = [r.cos(), r.sin()];
             let (c0, s0) = (b.last_rot[0], b.last_rot[1]);
             // Relative rotation since the last step, always small, so atan2 is unambiguous.
             b.turned += small_angle(now[1] * c0 - now[0] * s0, now[0] * c0 + now[1] * s0);
@@ -1278,7 +1262,7 @@ impl World {
             let r = rb.rotation();
             let v = rb.linvel();
             for x in [t.x, t.y, r.cos(), r.sin(), v.x, v.y, rb.angvel()] {
-                h.u64(x.to_bits() as u64);
+                h.u64(x.to_bits());
             }
             h.u64(b.turned.to_bits());
             if let Some(f) = &b.friction {

@@ -420,7 +420,10 @@ mod tests {
         let expected = (0.2 + mobot_sim::limits::RUN_MARGIN / 1000.0) / 0.3;
         assert!(!run_until(&mut run, 2.0 * expected + 10.0, |_| false));
         let t = run.world().time();
-        assert!(t > expected && t < expected + 4.0, "ended at {t} s, expected about {expected} s");
+        assert!(
+            t > expected && t < expected + 4.0,
+            "ended at {t} s, expected about {expected} s"
+        );
     }
 
     #[test]
