@@ -16,7 +16,8 @@
 //!   tests/async_online.rs's couch with two TOMMYs holding the heading (`retrack = 0`), two
 //!   TOMMYs with the default (tracking the face) and two CAMELs. Asserted: on each, at least 90 %
 //!   of the runs turn the couch clockwise and at least 90 % (TOMMY) or 60 % (CAMEL) by a quarter
-//!   turn or more; two CAMELs turn it at least 0.2 as far as two TOMMYs holding the heading, on average.
+//!   turn or more; two CAMELs turn it at least 0.2 as far as two TOMMYs holding the heading, on
+//!   average.
 //!   A blade cannot track the face: pushing at an angle it touches with its end switch only,
 //!   whose bearing is the same whatever the face's angle, so CAMEL's runs are the held heading's
 //!   either way, and the ratio to TOMMYs tracking the face is printed, not asserted. On CAMEL the
@@ -332,7 +333,7 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         let n = runs.len();
         let [at_all, quarter] = [0.9, if spec.model == "CAMEL" { 0.6 } else { 0.9 }]
             .map(|rate| (rate * n as f64).round() as usize);
-        let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / runs.len() as f64;
+        let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / n as f64;
         println!(
             "ASYNC-ONLINE, two {}s{how}, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
             spec.model,

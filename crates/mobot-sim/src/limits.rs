@@ -58,8 +58,8 @@ impl Range {
 /// Largest coordinate of a position, mm, on either axis (the world's valid range).
 pub const MAX_COORDINATE: f64 = 16_000.0;
 /// How far beyond [`MAX_COORDINATE`] a body may move during a run, mm (something placed at the
-/// edge must be able to move: robots reorienting a couch there circle up to 2 m past its
-/// centre); beyond it the run ends ([`check_world`]).
+/// edge must be able to move: robots reorienting a couch there circle more than 1 m past
+/// its centre); beyond it the run ends ([`check_world`]).
 pub const RUN_MARGIN: f64 = 4000.0;
 /// Largest heading, degrees, either way (ten turns).
 pub const MAX_HEADING: f64 = 3600.0;

@@ -308,10 +308,6 @@ fn finite2(what: &'static str, p: [f64; 2]) -> Result<[f64; 2], SimError> {
     }
 }
 
-fn vector(p: [f64; 2]) -> RVec {
-    RVec::new(p[0], p[1])
-}
-
 impl World {
     /// An empty floor.
     pub fn new(config: WorldConfig) -> Result<Self, SimError> {
@@ -521,14 +517,14 @@ impl World {
         }
 
         let rb = RigidBodyBuilder::dynamic()
-            .pose(RPose::new(vector([pose.x, pose.y]), pose.theta))
+            .pose(RPose::new(RVec::from([pose.x, pose.y]), pose.theta))
             // Sleeping would freeze a body our friction solve is holding; keep everything awake.
             .can_sleep(false)
-            .additional_mass_properties(MassProperties::new(vector(com), mass, inertia))
+            .additional_mass_properties(MassProperties::new(RVec::from(com), mass, inertia))
             .build();
         let handle = self.physics.bodies.insert(rb);
         for piece in spec.shape.convex_pieces() {
-            let pts: Vec<RVec> = piece.iter().map(|p| vector(*p)).collect();
+            let pts: Vec<RVec> = piece.iter().map(|p| RVec::from(*p)).collect();
             let c = ColliderBuilder::convex_hull(&pts)
                 .ok_or_else(|| invalid("shape", "degenerate convex piece"))?;
             self.attach(handle, c, mu_c);
@@ -561,7 +557,7 @@ impl World {
         let angle = libm::atan2(b[1] - a[1], b[0] - a[0]);
         let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
         let rb = RigidBodyBuilder::fixed()
-            .pose(RPose::new(vector(mid), angle))
+            .pose(RPose::new(RVec::from(mid), angle))
             .build();
         let handle = self.physics.bodies.insert(rb);
         self.attach(handle, ColliderBuilder::cuboid(len / 2.0, t / 2.0), mu);
@@ -601,7 +597,7 @@ impl World {
         finite2("position", position)?;
         // Velocity-based kinematic: infinite mass, follows its commanded velocity whatever the load.
         let rb = RigidBodyBuilder::kinematic_velocity_based()
-            .translation(vector(position))
+            .translation(RVec::from(position))
             .can_sleep(false)
             .build();
         let handle = self.physics.bodies.insert(rb);
@@ -623,7 +619,7 @@ impl World {
         spec.validate().map_err(|r| invalid("robot spec", r))?;
         check_pose(pose)?;
         let rb = RigidBodyBuilder::dynamic()
-            .pose(RPose::new(vector([pose.x, pose.y]), pose.theta))
+            .pose(RPose::new(RVec::from([pose.x, pose.y]), pose.theta))
             .can_sleep(false)
             .additional_mass_properties(MassProperties::new(RVec::ZERO, spec.mass, spec.inertia))
             .build();
@@ -725,7 +721,8 @@ impl World {
                         };
                         let bearing = u.bearing + f * sonar.beam_width;
                         let (sb, cb) = (libm::sin(bearing), libm::cos(bearing));
-                        let ray = Ray::new(vector(to_world(u.origin)), vector(rot([cb, sb])));
+                        let ray =
+                            Ray::new(RVec::from(to_world(u.origin)), RVec::from(rot([cb, sb])));
                         self.physics
                             .cast_ray(&ray, sonar.max_range, true, filter)
                             .map(|(_, toi)| toi)
@@ -754,7 +751,7 @@ impl World {
         let rays = spec.switches.iter().map(|sw| {
             let o = to_world(sw.base);
             let d = rot(sw.direction);
-            (Ray::new(vector(o), vector(d)), sw.travel)
+            (Ray::new(RVec::from(o), RVec::from(d)), sw.travel)
         });
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for (ray, travel) in rays.clone() {
@@ -770,8 +767,8 @@ impl World {
         // The tree holds the AABBs of the step's start; bodies move far less than this a step.
         const MARGIN: f64 = 0.05;
         let aabb = Aabb::new(
-            vector([lo[0] - MARGIN, lo[1] - MARGIN]),
-            vector([hi[0] + MARGIN, hi[1] + MARGIN]),
+            RVec::from([lo[0] - MARGIN, lo[1] - MARGIN]),
+            RVec::from([hi[0] + MARGIN, hi[1] + MARGIN]),
         );
         let query = self.physics.query_pipeline_with_filter(filter);
         let mut near: [Option<&Collider>; 8] = [None; 8];
@@ -801,8 +798,8 @@ impl World {
             }
             let proj = co
                 .shape()
-                .project_point(co.position(), vector(centre), true);
-            let c = [proj.point.x as f64, proj.point.y as f64];
+                .project_point(co.position(), RVec::from(centre), true);
+            let c = [proj.point.x, proj.point.y];
             let n = [centre[0] - c[0], centre[1] - c[1]];
             let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
             if !proj.is_inside && len > 1e-6 {
@@ -842,7 +839,7 @@ impl World {
         }
         let h = b.handle;
         // Not validated here on purpose: a non-finite command is caught by `step` as a blow-up.
-        self.physics.bodies[h].set_linvel(vector(v), true);
+        self.physics.bodies[h].set_linvel(RVec::from(v), true);
         Ok(())
     }
 
@@ -900,7 +897,7 @@ impl World {
         let lin = [v.vx - v.omega * d[1], v.vy + v.omega * d[0]];
         let h = b.handle;
         let rb = &mut self.physics.bodies[h];
-        rb.set_linvel(vector(lin), true);
+        rb.set_linvel(RVec::from(lin), true);
         rb.set_angvel(v.omega, true);
         Ok(())
     }
@@ -911,7 +908,8 @@ impl World {
         check_pose(pose)?;
         let b = self.body(id)?;
         let h = b.handle;
-        self.physics.bodies[h].set_position(RPose::new(vector([pose.x, pose.y]), pose.theta), true);
+        self.physics.bodies[h]
+            .set_position(RPose::new(RVec::from([pose.x, pose.y]), pose.theta), true);
         let r = *self.physics.bodies[h].rotation();
         let b = self.body_mut(id)?;
         let now = [r.cos(), r.sin()];
@@ -1168,7 +1166,7 @@ impl World {
             ];
             let wl = [c * out[0] - s * out[1], s * out[0] + c * out[1]];
             if out != v_n {
-                rb.set_linvel(vector(wl), true);
+                rb.set_linvel(RVec::from(wl), true);
                 rb.set_angvel(out[2], true);
             }
             let (lv, av) = (rb.linvel(), rb.angvel());
@@ -1186,7 +1184,7 @@ impl World {
             let vel = [v.x, v.y, rb.angvel()];
             let ext = [b.force[0], b.force[1], b.torque];
             let out = m.actuate(heading, vel, ext, b.contact_dv, dt, g);
-            rb.set_linvel(vector([out[0], out[1]]), true);
+            rb.set_linvel(RVec::from([out[0], out[1]]), true);
             rb.set_angvel(out[2], true);
             let lv = rb.linvel();
             b.v_before = [lv.x, lv.y, rb.angvel()];
