@@ -29,8 +29,11 @@
 //!   async_online traffic -- --nocapture`; `ASYNC_ROBOTS`, `ASYNC_HALT=60`, `ASYNC_TRACE=1`,
 //!   `ASYNC_WHERE=100`, see the test's docs).
 //!
-//! Rerun: `cargo test -p mobot-circuits --test async_online -- --nocapture`. Why more robots are
-//! not faster here, and the changes tried against it, are in `docs/notes/circuits-history.md`.
+//! Rerun: `MOBOT_EXPERIMENTS=full cargo test -p mobot-circuits --test async_online --
+//! --nocapture`; without it, `scripts/test` runs the first two on a seeded subset (seeds 0-5
+//! and 0-3), the halt on every seed (its one failure in 20 is among the first).
+//! Why more robots are not faster here, and the changes tried against it, are in
+//! `docs/notes/circuits-history.md`.
 //! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
 mod common;
@@ -589,7 +592,7 @@ const LIMIT_2: f64 = 1200.0;
 
 #[test]
 fn two_robots_turn_the_couch_three_revolutions_one_way() {
-    let runs = over_seeds(0..20, |seed| {
+    let runs = over_seeds(0..common::seeds(20, 6), |seed| {
         reorient(seed, 2, LIMIT_2, Halt(None), true, 0.0)
     });
     for r in &runs {
@@ -651,7 +654,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut rates = Vec::new();
     let mut drifts = Vec::new();
     for robots in [1, 2, 3, 4] {
-        let runs = over_seeds(0..10, |seed| {
+        let runs = over_seeds(0..common::seeds(10, 4), |seed| {
             reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
         });
         let rate = mean(runs.iter().map(|r| r.turned / r.time));

@@ -586,7 +586,7 @@ fn random_s_paths_with_boxes_from_the_envelope() {
         "section 5.3: steering a box along a path",
     );
     assert!(
-        n_ok * 5 >= runs.len() * 4,
+        n_ok * 10 >= runs.len() * 9,
         "{n_ok}/{} succeeded",
         runs.len()
     );

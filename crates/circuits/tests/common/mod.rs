@@ -104,6 +104,18 @@ pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
     (run, couch)
 }
 
+/// How many of an experiment's seeds to run (seeds 0 to the count − 1): all `full` of them when
+/// `MOBOT_EXPERIMENTS=full` (`scripts/experiments` sets it; `EXPERIMENTS.md` holds those
+/// figures), else the first `ci`, the seeded subset `scripts/test` runs under the same
+/// assertions (rates, not counts, so that they mean the same on either).
+pub fn seeds(full: u64, ci: u64) -> u64 {
+    match std::env::var("MOBOT_EXPERIMENTS") {
+        Ok(v) if v == "full" => full,
+        Ok(v) if !v.is_empty() => panic!("MOBOT_EXPERIMENTS={v:?}: expected \"full\" or unset"),
+        _ => ci.min(full),
+    }
+}
+
 /// Prints one row of `EXPERIMENTS.md`: `scripts/experiments` reruns the experiments and collects
 /// these lines (tab-separated, so the texts may hold commas) into its table.
 pub fn experiment(name: &str, trials: usize, successes: usize, figure: &str, claim: &str) {
