@@ -19,7 +19,8 @@
 //! `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 //!
 //! To rerun: `cargo test -p mobot-circuits --test two_m_theta -- --nocapture` (each run is
-//! printed, then the summaries).
+//! printed, then the summaries). Every seed runs in `scripts/test` too: the medians compared
+//! below do not hold on the first 24 or 40 seeds.
 
 mod common;
 
@@ -151,7 +152,7 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         n,
         a.ok,
         &format!(
-            "|heading change| ≤ 5° and |drift| ≤ 150 mm; mean |drift| {:.0} mm, max |heading| {:.1}°; beyond the pair's {w:.0} mm window {beyond_ok}/{} (asserted: 90 % overall, 75 % beyond the window, SPR's successes + 20)",
+            "|heading change| ≤ 5° and |drift| ≤ 150 mm; mean |drift| {:.0} mm, max |heading| {:.1}°; beyond the pair's {w:.0} mm window {beyond_ok}/{} (asserted: 90 % overall, 75 % beyond the window, SPR's successes + a quarter of the trials)",
             a.mean_drift,
             a.max_heading,
             beyond.len()
@@ -163,7 +164,7 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
         n,
         d.ok,
         &format!(
-            "the same bounds; mean |drift| {:.0} mm, max |heading| {:.1}° (asserted: at least SPR's successes + 10)",
+            "the same bounds; mean |drift| {:.0} mm, max |heading| {:.1}° (asserted: at least SPR's successes + an eighth of the trials)",
             d.mean_drift, d.max_heading
         ),
         claim,
@@ -177,9 +178,14 @@ fn two_m_theta_pushes_straight_where_spr_turns_the_box() {
     );
     // The bounds the rows of EXPERIMENTS.md state; the measured figures are in its rows.
     assert!(a.ok * 10 >= 9 * n, "2Mθ: {}/{n} succeeded", a.ok);
-    assert!(a.ok >= b.ok + 20, "2Mθ {} vs SPR {} successes", a.ok, b.ok);
     assert!(
-        d.ok >= b.ok + 10,
+        4 * a.ok >= 4 * b.ok + n,
+        "2Mθ {} vs SPR {} successes",
+        a.ok,
+        b.ok
+    );
+    assert!(
+        8 * d.ok >= 8 * b.ok + n,
         "2Mθ with its defaults {} vs SPR {} successes",
         d.ok,
         b.ok
