@@ -25,14 +25,16 @@
 //!   after a missed spin (`seek_toward` on a bus without sonar: `touch_search`, toward where the
 //!   robot last pushed) and graze's blade reading of a recontact (`graze::off_normal`).
 //!
-//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture`. What was tried for
+//! Rerun: `cargo test -p mobot-circuits --test portability -- --nocapture` (every seed: CAMEL's
+//! ASYNC-ONLINE is at its bounds, so a subset would not hold them). What was tried for
 //! CAMEL, and what it measured, is in `docs/notes/circuits-history.md`.
 //! The figures are in `EXPERIMENTS.md`; the assertions below are the claims its rows state.
 
+mod async_scene;
 mod common;
 
 use mobot_circuits::{AlignParams, Aligned, PushTrackParams, Rng, Tracked, align, push_track};
-use mobot_sim::{Chassis, Pose, RobotSpec, ring_align_angle};
+use mobot_sim::{COUCH_SIZE, Chassis, ObjectSpec, Pose, RobotSpec, Shape, ring_align_angle};
 
 /// How far the robot's outline reaches from its centre, metres.
 fn reach(spec: &RobotSpec) -> f64 {
@@ -202,85 +204,23 @@ fn push_track_runs_on_every_model() {
 }
 
 /// ASYNC-ONLINE's scene (`tests/async_online.rs`) with two robots of `spec`: a couch of 20-30 kg
-/// at a seeded heading, the robots at seeded contacts on its faces (at least half a robot's
-/// width from a corner and 610 mm apart), their outlines 2 mm off, facing within ±5° of the
-/// normal. Runs the protocol for `limit` s; returns the couch's clockwise turn, degrees, and
-/// how many spins found nothing.
+/// at a seeded heading, the robots at seeded contacts on its faces (`async_scene`). Runs the
+/// protocol for `limit` s; returns the couch's clockwise turn, degrees, and how many spins
+/// found nothing.
 fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u32) {
-    use mobot_circuits::{AsyncOnlineParams, AsyncStep, async_online_observed};
-    use mobot_sim::COUCH_SIZE;
-    let half_width = match spec.chassis {
-        Chassis::Disc { radius } => radius,
-        Chassis::Rectangle { width, .. } => width / 2.0,
-    };
     let mut pick = Rng::new(seed ^ 0xA5_0411);
     let mass = pick.uniform(20.0, 30.0) as f64;
     let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
-    let (mut run, couch) = common::couch_scene(seed, mass, heading);
-    let ([a, b], (sin, cos)) = (COUCH_SIZE, heading.sin_cos());
-    let mut starts: Vec<([f64; 2], f64)> = Vec::new();
-    while starts.len() < 2 {
-        // Faces counter-clockwise from the bottom one: (point, inward normal, along, length).
-        let s = pick.uniform(0.0, (2.0 * (a + b)) as f32) as f64;
-        let (p, normal, along, len) = if s < a {
-            ([-a / 2.0 + s, -b / 2.0], 90.0f64, s, a)
-        } else if s < a + b {
-            ([a / 2.0, -b / 2.0 + (s - a)], 180.0, s - a, b)
-        } else if s < 2.0 * a + b {
-            ([a / 2.0 - (s - a - b), b / 2.0], -90.0, s - a - b, a)
-        } else {
-            (
-                [-a / 2.0, b / 2.0 - (s - 2.0 * a - b)],
-                0.0,
-                s - 2.0 * a - b,
-                b,
-            )
-        };
-        let n = normal.to_radians();
-        let c = [
-            p[0] - (spec.chassis.front() + 0.002) * n.cos(),
-            p[1] - (spec.chassis.front() + 0.002) * n.sin(),
-        ];
-        let crowded = starts
-            .iter()
-            .any(|(q, _)| (q[0] - c[0]).hypot(q[1] - c[1]) < 0.61);
-        if along >= half_width && along <= len - half_width && !crowded {
-            starts.push((c, normal));
-        }
-    }
-    let missed = std::rc::Rc::new(std::cell::Cell::new(0u32));
-    for (i, (c, normal)) in starts.into_iter().enumerate() {
-        let jitter = pick.uniform(-5.0, 5.0) as f64;
-        let pose = Pose {
-            x: cos * c[0] - sin * c[1],
-            y: sin * c[0] + cos * c[1],
-            theta: heading + (normal + jitter).to_radians(),
-        };
-        let id = run.add_robot(&format!("robot{i}"), spec, pose).unwrap();
-        let params = AsyncOnlineParams {
-            seed: seed.wrapping_mul(31).wrapping_add(i as u64),
-            retrack,
-            ..AsyncOnlineParams::default()
-        };
-        let missed = missed.clone();
-        run.spawn(id, move |r| async move {
-            let program = async_online_observed(&r, &params, |step| {
-                if step == AsyncStep::Spun(false) {
-                    missed.set(missed.get() + 1);
-                }
-            });
-            match program.await {
-                Ok(never) => match never {},
-                Err(e) => Err::<(), _>(e),
-            }
-        })
-        .unwrap();
-    }
-    run.run_for(limit).unwrap();
-    (
-        -run.world().turned(couch).unwrap().to_degrees(),
-        missed.get(),
-    )
+    let couch = ObjectSpec::new(Shape::Couch, mass);
+    let setup = async_scene::Setup {
+        object: &couch,
+        size: COUCH_SIZE,
+        heading,
+        robots: &[spec.clone(), spec.clone()],
+        retrack,
+    };
+    let t = async_scene::reorient(seed, &setup, &mut pick, limit, None);
+    (t.clockwise, t.missed_spins)
 }
 
 /// A turn that counts as reorienting the couch in 300 s, degrees.
