@@ -7,7 +7,8 @@
 //! - every scene again as `bare_rapier`: a bare rapier world of the same bodies with the same
 //!   solver settings, the robots driven by setting their velocity: what our floor friction,
 //!   sensors, servos and cores cost on top of rapier. `bare_rapier` is rapier in f64, as our
-//!   world runs; `bare_rapier_f32` the same in f32, which shows what the f64 physics costs.
+//!   world runs; `bare_rapier_f32` the same in f32, which shows what the f64 physics costs
+//!   (built with `--features f32-baseline`).
 
 use std::pin::Pin;
 use std::time::Duration;
@@ -114,6 +115,7 @@ macro_rules! bench_bare {
     };
 }
 bench_bare!(bench_bare, rapier2d_f64);
+#[cfg(feature = "f32-baseline")]
 bench_bare!(bench_bare_f32, rapier2d);
 
 fn main() {
@@ -136,6 +138,7 @@ fn main() {
         &couch,
         STEPS_PER_TICK,
     );
+    #[cfg(feature = "f32-baseline")]
     bench_bare_f32(
         &mut c,
         "sim_step/couch",
@@ -160,6 +163,7 @@ fn main() {
             &scene,
             STEPS_PER_TICK,
         );
+        #[cfg(feature = "f32-baseline")]
         bench_bare_f32(
             &mut c,
             "sim_step/scaling",
