@@ -6,17 +6,19 @@
 //! (`async_scene`), every one running `async_online` with its defaults and its own seed.
 //!
 //! Success: the box turned clockwise (the protocol's sense) by at least [`GOAL_DEG`] within
-//! [`LIMIT`] s (a run stops at the goal). Failures are listed by kind: turned the wrong way (counter-clockwise at the end)
-//! or short (clockwise, less than the goal). Asserted: 90 %.
+//! [`LIMIT`] s (a run stops at the goal). Failures are listed by kind: turned the wrong way
+//! (counter-clockwise at the end) or short (clockwise, less than the goal). Asserted: 90 %.
+//! Beside it, the case the issue found: a file cabinet reoriented by a LILY and a CAMEL
+//! (`a_lily_and_a_camel_reorient_the_file_cabinet`, 20 seeds), the same success, asserted 90 %.
 //!
 //! Rerun: `MOBOT_EXPERIMENTS=full cargo test -p mobot-circuits --test async_online_family --
-//! --nocapture` (40 draws, each printed); without it, `scripts/test` runs the first 10.
+//! --nocapture` (each run printed); without it, `scripts/test` runs the first 10 of each.
 
 mod async_scene;
 mod common;
 
-use mobot_circuits::Rng;
-use mobot_sim::{ObjectSpec, RobotSpec, STANDARD_GRAVITY, Shape};
+use mobot_circuits::{AsyncOnlineParams, Rng};
+use mobot_sim::{FILE_CABINET_SIZE, ObjectSpec, RobotSpec, STANDARD_GRAVITY, Shape};
 
 /// Draws of the family.
 const DRAWS: u64 = 40;
@@ -62,42 +64,17 @@ fn draw(pick: &mut Rng) -> Draw {
 #[test]
 fn async_online_on_boxes_and_pairs_from_the_envelope() {
     let n = common::seeds(DRAWS, 10);
-    let runs: Vec<(u64, async_scene::Turned)> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..2u64)
-            .map(|k| {
-                s.spawn(move || {
-                    (0..n)
-                        .filter(|seed| seed % 2 == k)
-                        .map(|seed| {
-                            let mut pick = Rng::new(seed ^ 0xA5_FA31);
-                            let d = draw(&mut pick);
-                            let retrack = mobot_circuits::AsyncOnlineParams::default().retrack;
-                            let setup = async_scene::Setup {
-                                object: &d.object,
-                                size: d.size,
-                                heading: d.heading,
-                                robots: &d.robots,
-                                retrack,
-                            };
-                            let t = async_scene::reorient(
-                                seed,
-                                &setup,
-                                &mut pick,
-                                LIMIT,
-                                Some(GOAL_DEG),
-                            );
-                            (seed, t)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        let mut all: Vec<_> = handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect();
-        all.sort_by_key(|(seed, _)| *seed);
-        all
+    let runs = async_scene::over_seeds(n, |seed| {
+        let mut pick = Rng::new(seed ^ 0xA5_FA31);
+        let d = draw(&mut pick);
+        let setup = async_scene::Setup {
+            object: &d.object,
+            size: d.size,
+            heading: d.heading,
+            robots: &d.robots,
+            retrack: AsyncOnlineParams::default().retrack,
+        };
+        async_scene::reorient(seed, &setup, &mut pick, LIMIT, Some(GOAL_DEG))
     });
     let wrong_way = |t: &async_scene::Turned| t.clockwise <= 0.0;
     let short = |t: &async_scene::Turned| t.clockwise > 0.0 && t.clockwise < GOAL_DEG;
@@ -155,4 +132,53 @@ fn async_online_on_boxes_and_pairs_from_the_envelope() {
         "section 5.2: ASYNC-ONLINE reorients an object without communicating",
     );
     assert!(ok * 10 >= 9 * n, "ASYNC family: {ok}/{n} succeeded");
+}
+
+/// Runs of the file cabinet.
+const CABINET_RUNS: u64 = 20;
+
+/// The case the issue found: a file cabinet (`Shape::FileCabinet`, 460 × 710 mm) of a seeded
+/// 20-30 kg at a seeded heading, reoriented by a LILY and a CAMEL together from random contacts.
+/// Success as the family's; asserted: 90 %.
+#[test]
+fn a_lily_and_a_camel_reorient_the_file_cabinet() {
+    let runs = async_scene::over_seeds(common::seeds(CABINET_RUNS, 10), |seed| {
+        let mut pick = Rng::new(seed ^ 0xCAB1);
+        let mass = pick.uniform(20.0, 30.0) as f64;
+        let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
+        let setup = async_scene::Setup {
+            object: &ObjectSpec::new(Shape::FileCabinet, mass),
+            size: FILE_CABINET_SIZE,
+            heading,
+            robots: &[RobotSpec::lily(), RobotSpec::camel()],
+            retrack: AsyncOnlineParams::default().retrack,
+        };
+        async_scene::reorient(seed, &setup, &mut pick, LIMIT, Some(GOAL_DEG))
+    });
+    for (seed, t) in &runs {
+        println!(
+            "file cabinet, LILY + CAMEL, seed {seed:2}: turned {:+7.1}° clockwise in {:3.0} s, \
+             centre at most {:.2} m from its start{}",
+            t.clockwise,
+            t.time,
+            t.drift,
+            if t.clockwise < GOAL_DEG { "  FAIL" } else { "" }
+        );
+    }
+    let (n, ok) = (
+        runs.len(),
+        runs.iter().filter(|(_, t)| t.clockwise >= GOAL_DEG).count(),
+    );
+    let furthest = runs.iter().map(|(_, t)| t.drift).fold(0.0, f64::max);
+    println!("file cabinet, LILY + CAMEL: {ok}/{n} turned it ≥ {GOAL_DEG}° clockwise in {LIMIT} s");
+    common::experiment(
+        "ASYNC-ONLINE, a file cabinet of 20-30 kg, a LILY and a CAMEL",
+        n,
+        ok,
+        &format!(
+            "turned ≥ {GOAL_DEG}° clockwise within {LIMIT} s; its centre at most {furthest:.1} m from its start (asserted: 90 %)"
+        ),
+        "section 7: the same protocol on different robots at once",
+    );
+    assert!(ok * 10 >= 9 * n, "file cabinet: {ok}/{n} succeeded");
 }

@@ -105,6 +105,29 @@ pub fn reorient(seed: u64, setup: &Setup, pick: &mut Rng, limit: f64, goal: Opti
     }
 }
 
+/// `run(seed)` for seeds 0 to `n` − 1 on two threads (each builds its own world), in seed order.
+pub fn over_seeds(n: u64, run: impl Fn(u64) -> Turned + Sync) -> Vec<(u64, Turned)> {
+    let run = &run;
+    let mut all: Vec<(u64, Turned)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2u64)
+            .map(|k| {
+                s.spawn(move || {
+                    (0..n)
+                        .filter(|seed| seed % 2 == k)
+                        .map(|seed| (seed, run(seed)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    all.sort_by_key(|(seed, _)| *seed);
+    all
+}
+
 /// Each robot's start on the outline `[a, b]` (object frame): its centre and the inward normal's
 /// heading, degrees, drawn from `pick` along the perimeter.
 fn contacts(pick: &mut Rng, [a, b]: [f64; 2], robots: &[RobotSpec]) -> Vec<([f64; 2], f64)> {
