@@ -15,6 +15,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use mobot_circuits::{PushParams, Rng, Shift};
 use mobot_sim::runner::{RobotId, Runner};
 use mobot_sim::{BodyId, ObjectSpec, Pose, RobotSpec, Shape, World, WorldConfig};
+
 /// Face width (along y) and depth (along x), metres.
 pub const FACE: f64 = 1.2;
 pub const DEPTH: f64 = 0.6;
