@@ -20,7 +20,7 @@
 //!   distance from its start, the box it swept).
 //! - **One robot halted** (`when_one_robot_stops_the_other_carries_on_turning`, seeds 0-19):
 //!   robot 0's program ends at 60 s. Asserted: in at least 95 % the other turns the couch on by
-//!   90° or more between 100 s and 400 s. This leans on the sonar search
+//!   90° or more between 100 s and 400 s (a run ends when it has). This leans on the sonar search
 //!   ([`seek`](mobot_circuits::seek), tests/seek.rs) turning to the nearest *extended* surface,
 //!   passing over a robot standing still.
 //! - **Traffic accounting** (`traffic_by_robot_count`, one seed, 60 s, 1-4 robots): every tick
@@ -312,16 +312,20 @@ fn params(seed: u64, robot: usize) -> AsyncOnlineParams {
     p
 }
 
-/// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until the goal, if
-/// `stop_at_goal`), noting the couch's rotation at `mark` seconds.
-fn reorient(
-    seed: u64,
-    robots: usize,
-    limit: f64,
-    halt: Halt,
-    stop_at_goal: bool,
-    mark: f64,
-) -> Run {
+/// When a run may end before its time limit.
+#[derive(Clone, Copy, PartialEq)]
+enum Stop {
+    /// Never: it runs the whole limit.
+    AtLimit,
+    /// Once the couch has turned [`GOAL_DEG`] clockwise.
+    AtGoal,
+    /// Once it has turned this many degrees clockwise since the mark.
+    AfterMark(f64),
+}
+
+/// Runs ASYNC-ONLINE on the seeded scene for `limit` simulated seconds (or until `stop`),
+/// noting the couch's rotation at `mark` seconds.
+fn reorient(seed: u64, robots: usize, limit: f64, halt: Halt, stop: Stop, mark: f64) -> Run {
     let (mut run, couch, ids, mass) = scene(seed, robots);
     let log = Rc::new(Cell::new(Run::default()));
     // Each robot's Traffic class at the last tick, for the steps to see.
@@ -417,9 +421,14 @@ fn reorient(
         }
         if out.reached.is_none() && cw >= GOAL_DEG {
             out.reached = Some(run.world().time());
-            if stop_at_goal {
+            if stop == Stop::AtGoal {
                 break;
             }
+        }
+        if let (Stop::AfterMark(d), Some(m)) = (stop, out.at_mark)
+            && cw - m >= d
+        {
+            break;
         }
     }
     let l = log.get();
@@ -495,7 +504,7 @@ fn traffic_by_robot_count() {
     let most: usize = std::env::var("ASYNC_ROBOTS").map_or(MAX_ROBOTS, |s| s.parse().unwrap());
     for robots in 1..=most.min(MAX_ROBOTS) {
         let runs = over_seeds(seeds.clone(), |seed| {
-            reorient(seed, robots, limit, Halt(halt), false, 0.0)
+            reorient(seed, robots, limit, Halt(halt), Stop::AtLimit, 0.0)
         });
         let mut t = Traffic::default();
         for r in &runs {
@@ -593,7 +602,7 @@ const LIMIT_2: f64 = 1200.0;
 #[test]
 fn two_robots_turn_the_couch_three_revolutions_one_way() {
     let runs = over_seeds(0..common::seeds(20, 6), |seed| {
-        reorient(seed, 2, LIMIT_2, Halt(None), true, 0.0)
+        reorient(seed, 2, LIMIT_2, Halt(None), Stop::AtGoal, 0.0)
     });
     for r in &runs {
         print(r);
@@ -655,7 +664,7 @@ fn three_and_four_robots_running_the_same_program_turn_it_the_same_way() {
     let mut drifts = Vec::new();
     for robots in [1, 2, 3, 4] {
         let runs = over_seeds(0..common::seeds(10, 4), |seed| {
-            reorient(seed, robots, RATE_WINDOW, Halt(None), false, 0.0)
+            reorient(seed, robots, RATE_WINDOW, Halt(None), Stop::AtLimit, 0.0)
         });
         let rate = mean(runs.iter().map(|r| r.turned / r.time));
         let mut traffic = Traffic::default();
@@ -755,29 +764,40 @@ const CARRIES_ON_DEG: f64 = 90.0;
 /// Robot 0's program ends at `HALT_AT` (raced against a sleep: the dropped motion stops its
 /// axes) and it stands where it stopped, holding its position; robot 1 runs on alone. Asserted:
 /// in at least 95% of the runs the couch turns on clockwise by `CARRIES_ON_DEG` or more between
-/// `AFTER` and `HALT_LIMIT`. The halted robot is often near the couch when the other loses it,
+/// `AFTER` and `HALT_LIMIT` (a run ends as soon as it has). The halted robot is often near the couch when the other loses it,
 /// so this leans on the sonar search passing over a robot standing still (tests/seek.rs).
 #[test]
 fn when_one_robot_stops_the_other_carries_on_turning() {
     let runs = over_seeds(0..20, |seed| {
-        reorient(seed, 2, HALT_LIMIT, Halt(Some(HALT_AT)), false, AFTER)
+        reorient(
+            seed,
+            2,
+            HALT_LIMIT,
+            Halt(Some(HALT_AT)),
+            Stop::AfterMark(CARRIES_ON_DEG),
+            AFTER,
+        )
     });
     let after = |r: &Run| r.turned - r.at_mark.unwrap_or(r.turned);
     for r in &runs {
         println!(
-            "seed {:2}: turned {:+6.1}° by {AFTER} s, {:+6.1}° more by {HALT_LIMIT} s with one robot",
+            "seed {:2}: turned {:+6.1}° by {AFTER} s, {:+6.1}° more by {:.0} s with one robot",
             r.seed,
             r.at_mark.unwrap_or(f64::NAN),
-            after(r)
+            after(r),
+            r.time
         );
     }
     let ok = runs.iter().filter(|r| after(r) >= CARRIES_ON_DEG).count();
+    let took = runs
+        .iter()
+        .filter(|r| after(r) >= CARRIES_ON_DEG)
+        .map(|r| r.time - AFTER);
     println!(
-        "ASYNC-ONLINE, one of 2 robots halted at {HALT_AT} s: in {ok}/{} runs the other turned the couch ≥ {CARRIES_ON_DEG}° further clockwise in {} s (mean {:.1}°, {:.2}°/s)",
+        "ASYNC-ONLINE, one of 2 robots halted at {HALT_AT} s: in {ok}/{} runs the other turned the couch ≥ {CARRIES_ON_DEG}° further clockwise in {} s (in {:.0} s on average)",
         runs.len(),
         HALT_LIMIT - AFTER,
-        mean(runs.iter().map(after)),
-        mean(runs.iter().map(after)) / (HALT_LIMIT - AFTER),
+        mean(took),
     );
     common::experiment(
         "ASYNC-ONLINE, one of 2 robots halted at 60 s",

@@ -205,9 +205,8 @@ fn push_track_runs_on_every_model() {
 
 /// ASYNC-ONLINE's scene (`tests/async_online.rs`) with two robots of `spec`: a couch of 20-30 kg
 /// at a seeded heading, the robots at seeded contacts on its faces (`async_scene`). Runs the
-/// protocol for `limit` s; returns the couch's clockwise turn, degrees, and how many spins
-/// found nothing.
-fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u32) {
+/// protocol for `limit` s.
+fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> async_scene::Turned {
     let mut pick = Rng::new(seed ^ 0xA5_0411);
     let mass = pick.uniform(20.0, 30.0) as f64;
     let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
@@ -219,8 +218,7 @@ fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> (f64, u3
         robots: &[spec.clone(), spec.clone()],
         retrack,
     };
-    let t = async_scene::reorient(seed, &setup, &mut pick, limit, None);
-    (t.clockwise, t.missed_spins)
+    async_scene::reorient(seed, &setup, &mut pick, limit, None)
 }
 
 /// A turn that counts as reorienting the couch in 300 s, degrees.
@@ -245,35 +243,23 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         (RobotSpec::tommy(), default, ""),
         (RobotSpec::camel(), default, ""),
     ] {
-        let runs: Vec<_> = std::thread::scope(|s| {
-            let spec = &spec;
-            let handles: Vec<_> = (0..2u64)
-                .map(|k| {
-                    s.spawn(move || {
-                        (0..COUCH_RUNS)
-                            .filter(|seed| seed % 2 == k)
-                            .map(|seed| (seed, couch_once(spec, retrack, seed, limit)))
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            handles
-                .into_iter()
-                .flat_map(|h| h.join().unwrap())
-                .collect()
-        });
-        for (seed, (turned, missed)) in &runs {
+        let runs =
+            async_scene::over_seeds(COUCH_RUNS, |seed| couch_once(&spec, retrack, seed, limit));
+        for (seed, t) in &runs {
             println!(
-                "{}{how} seed {seed}: couch turned {turned:+.1}° clockwise, {missed} spins found nothing",
-                spec.model
+                "{}{how} seed {seed}: couch turned {:+.1}° clockwise, {} spins found nothing",
+                spec.model, t.clockwise, t.missed_spins
             );
         }
-        let clockwise = runs.iter().filter(|(_, (t, _))| *t > 0.0).count();
-        let far = runs.iter().filter(|(_, (t, _))| *t >= QUARTER_TURN).count();
+        let clockwise = runs.iter().filter(|(_, t)| t.clockwise > 0.0).count();
+        let far = runs
+            .iter()
+            .filter(|(_, t)| t.clockwise >= QUARTER_TURN)
+            .count();
         let n = runs.len();
         let [at_all, quarter] = [0.9, if spec.model == "CAMEL" { 0.6 } else { 0.9 }]
             .map(|rate| (rate * n as f64).round() as usize);
-        let mean = runs.iter().map(|(_, (t, _))| t).sum::<f64>() / n as f64;
+        let mean = runs.iter().map(|(_, t)| t.clockwise).sum::<f64>() / n as f64;
         println!(
             "ASYNC-ONLINE, two {}s{how}, {limit} s: {clockwise}/{} turned the couch clockwise, mean {mean:.1}° ({:.2}°/s)",
             spec.model,

@@ -2,12 +2,12 @@
 //! tests/async_online_family.rs): the object at the origin at a given heading, the robots at
 //! seeded contacts on its faces (at least half a robot's width from a corner and 610 mm apart),
 //! their outlines 2 mm off, facing within ±5° of the face's normal, every robot running
-//! `async_online` with the defaults but `retrack` and its own seed, and nothing else.
+//! `async_online` with the defaults but `retrack` and its own seed, and nothing else. A test
+//! that includes it declares `mod common` too.
 #![allow(dead_code)]
 
 use mobot_circuits::{AsyncOnlineParams, AsyncStep, Rng, async_online_observed};
-use mobot_sim::runner::Runner;
-use mobot_sim::{Chassis, ObjectSpec, Pose, RobotSpec, World, WorldConfig};
+use mobot_sim::{Chassis, ObjectSpec, Pose, RobotSpec};
 
 /// What a run measured.
 #[derive(Clone, Copy, Debug)]
@@ -45,18 +45,7 @@ pub fn reorient(seed: u64, setup: &Setup, pick: &mut Rng, limit: f64, goal: Opti
         robots,
         retrack,
     } = *setup;
-    let world = World::new(WorldConfig {
-        seed,
-        ..WorldConfig::default()
-    })
-    .unwrap();
-    let mut run = Runner::new(world, 100.0).unwrap();
-    let pose = Pose {
-        x: 0.0,
-        y: 0.0,
-        theta: heading,
-    };
-    let body = run.world_mut().add_object("object", object, pose).unwrap();
+    let (mut run, body) = crate::common::object_scene(seed, "object", object, heading);
     let starts = contacts(pick, size, robots);
     let (sin, cos) = heading.sin_cos();
     let missed = std::rc::Rc::new(std::cell::Cell::new(0u32));

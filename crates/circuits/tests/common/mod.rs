@@ -86,6 +86,12 @@ pub fn fixed_face(seed: u64, spec: &RobotSpec, robot_pose: Pose) -> (Runner, Bod
 /// A seeded runner (1 kHz physics, 100 Hz control) with only a couch (`Shape::Couch`) of `mass`
 /// kg, its centre at the origin, turned `heading` radians.
 pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
+    object_scene(seed, "couch", &ObjectSpec::new(Shape::Couch, mass), heading)
+}
+
+/// A seeded runner (1 kHz physics, 100 Hz control) with only the object `spec` named `name`,
+/// its centre at the origin, turned `heading` radians.
+pub fn object_scene(seed: u64, name: &str, spec: &ObjectSpec, heading: f64) -> (Runner, BodyId) {
     let world = World::new(WorldConfig {
         seed,
         ..WorldConfig::default()
@@ -97,11 +103,8 @@ pub fn couch_scene(seed: u64, mass: f64, heading: f64) -> (Runner, BodyId) {
         y: 0.0,
         theta: heading,
     };
-    let couch = run
-        .world_mut()
-        .add_object("couch", &ObjectSpec::new(Shape::Couch, mass), pose)
-        .unwrap();
-    (run, couch)
+    let body = run.world_mut().add_object(name, spec, pose).unwrap();
+    (run, body)
 }
 
 /// How many of an experiment's seeds to run (seeds 0 to the count − 1): all `full` of them when
