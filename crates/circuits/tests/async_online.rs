@@ -571,24 +571,10 @@ fn print(r: &Run) {
 
 /// Runs `f` over `seeds` on two threads (each builds its own world), in seed order.
 fn over_seeds(seeds: std::ops::Range<u64>, f: impl Fn(u64) -> Run + Sync) -> Vec<Run> {
-    let seeds: Vec<u64> = seeds.collect();
-    let mut runs: Vec<Run> = std::thread::scope(|s| {
-        let hs: Vec<_> = (0..2u64)
-            .map(|k| {
-                let (seeds, f) = (&seeds, &f);
-                s.spawn(move || {
-                    seeds
-                        .iter()
-                        .filter(|&&x| x % 2 == k)
-                        .map(|&seed| f(seed))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        hs.into_iter().flat_map(|h| h.join().unwrap()).collect()
-    });
-    runs.sort_by_key(|r| r.seed);
-    runs
+    common::over_seeds(seeds, f)
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect()
 }
 
 fn mean(xs: impl Iterator<Item = f64>) -> f64 {

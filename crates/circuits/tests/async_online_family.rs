@@ -18,7 +18,7 @@ mod async_scene;
 mod common;
 
 use mobot_circuits::{AsyncOnlineParams, Rng};
-use mobot_sim::{FILE_CABINET_SIZE, ObjectSpec, RobotSpec, STANDARD_GRAVITY, Shape};
+use mobot_sim::{ObjectSpec, RobotSpec, STANDARD_GRAVITY, Shape};
 
 /// Draws of the family.
 const DRAWS: u64 = 40;
@@ -27,10 +27,9 @@ const LIMIT: f64 = 600.0;
 /// The clockwise turn that counts as reoriented, degrees: half a revolution.
 const GOAL_DEG: f64 = 180.0;
 
-/// A draw: the box, its outline (x by y in its frame), heading and the two robots.
+/// A draw: the box, its heading and the two robots.
 struct Draw {
     object: ObjectSpec,
-    size: [f64; 2],
     heading: f64,
     robots: [RobotSpec; 2],
 }
@@ -55,7 +54,6 @@ fn draw(pick: &mut Rng) -> Draw {
     object.cof_offset = cof;
     Draw {
         object,
-        size: [long, short],
         heading,
         robots,
     }
@@ -64,12 +62,11 @@ fn draw(pick: &mut Rng) -> Draw {
 #[test]
 fn async_online_on_boxes_and_pairs_from_the_envelope() {
     let n = common::seeds(DRAWS, 10);
-    let runs = async_scene::over_seeds(n, |seed| {
+    let runs = common::over_seeds(0..n, |seed| {
         let mut pick = Rng::new(seed ^ 0xA5_FA31);
         let d = draw(&mut pick);
         let setup = async_scene::Setup {
             object: &d.object,
-            size: d.size,
             heading: d.heading,
             robots: &d.robots,
             retrack: AsyncOnlineParams::default().retrack,
@@ -80,14 +77,15 @@ fn async_online_on_boxes_and_pairs_from_the_envelope() {
     let short = |t: &async_scene::Turned| t.clockwise > 0.0 && t.clockwise < GOAL_DEG;
     for (seed, t) in &runs {
         let d = draw(&mut Rng::new(seed ^ 0xA5_FA31));
+        let size = d.object.shape.rectangle().unwrap();
         println!(
             "ASYNC family seed {seed:2}: {} + {}, box {:.2} × {:.2} m, {:.0} kg, {:.0} N of floor \
              friction, centre of friction ({:+.0}, {:+.0}) mm: turned {:+7.1}° clockwise in \
              {:3.0} s, centre at most {:.2} m from its start, {} spins found nothing{}",
             d.robots[0].model,
             d.robots[1].model,
-            d.size[0],
-            d.size[1],
+            size[0],
+            size[1],
             d.object.mass,
             d.object.floor_friction * d.object.mass * STANDARD_GRAVITY,
             d.object.cof_offset[0] * 1000.0,
@@ -142,13 +140,12 @@ const CABINET_RUNS: u64 = 20;
 /// Success as the family's; asserted: 90 %.
 #[test]
 fn a_lily_and_a_camel_reorient_the_file_cabinet() {
-    let runs = async_scene::over_seeds(common::seeds(CABINET_RUNS, 10), |seed| {
+    let runs = common::over_seeds(0..common::seeds(CABINET_RUNS, 10), |seed| {
         let mut pick = Rng::new(seed ^ 0xCAB1);
         let mass = pick.uniform(20.0, 30.0) as f64;
         let heading = (pick.uniform(-180.0, 180.0) as f64).to_radians();
         let setup = async_scene::Setup {
             object: &ObjectSpec::new(Shape::FileCabinet, mass),
-            size: FILE_CABINET_SIZE,
             heading,
             robots: &[RobotSpec::lily(), RobotSpec::camel()],
             retrack: AsyncOnlineParams::default().retrack,

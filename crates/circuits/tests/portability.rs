@@ -34,7 +34,7 @@ mod async_scene;
 mod common;
 
 use mobot_circuits::{AlignParams, Aligned, PushTrackParams, Rng, Tracked, align, push_track};
-use mobot_sim::{COUCH_SIZE, Chassis, ObjectSpec, Pose, RobotSpec, Shape, ring_align_angle};
+use mobot_sim::{Chassis, ObjectSpec, Pose, RobotSpec, Shape, ring_align_angle};
 
 /// How far the robot's outline reaches from its centre, metres.
 fn reach(spec: &RobotSpec) -> f64 {
@@ -213,7 +213,6 @@ fn couch_once(spec: &RobotSpec, retrack: f32, seed: u64, limit: f64) -> async_sc
     let couch = ObjectSpec::new(Shape::Couch, mass);
     let setup = async_scene::Setup {
         object: &couch,
-        size: COUCH_SIZE,
         heading,
         robots: &[spec.clone(), spec.clone()],
         retrack,
@@ -243,8 +242,9 @@ fn async_online_turns_the_couch_clockwise_on_two_camels_too() {
         (RobotSpec::tommy(), default, ""),
         (RobotSpec::camel(), default, ""),
     ] {
-        let runs =
-            async_scene::over_seeds(COUCH_RUNS, |seed| couch_once(&spec, retrack, seed, limit));
+        let runs = common::over_seeds(0..COUCH_RUNS, |seed| {
+            couch_once(&spec, retrack, seed, limit)
+        });
         for (seed, t) in &runs {
             println!(
                 "{}{how} seed {seed}: couch turned {:+.1}° clockwise, {} spins found nothing",

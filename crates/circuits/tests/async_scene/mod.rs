@@ -24,9 +24,8 @@ pub struct Turned {
 
 /// What a run reorients, and with which robots.
 pub struct Setup<'a> {
+    /// A rectangle (its outline is where the robots start).
     pub object: &'a ObjectSpec,
-    /// Its outline, x by y in its own frame, m.
-    pub size: [f64; 2],
     /// Its heading at the start, radians.
     pub heading: f64,
     pub robots: &'a [RobotSpec],
@@ -40,12 +39,15 @@ pub struct Setup<'a> {
 pub fn reorient(seed: u64, setup: &Setup, pick: &mut Rng, limit: f64, goal: Option<f64>) -> Turned {
     let Setup {
         object,
-        size,
         heading,
         robots,
         retrack,
     } = *setup;
     let (mut run, body) = crate::common::object_scene(seed, "object", object, heading);
+    let size = object
+        .shape
+        .rectangle()
+        .expect("ASYNC-ONLINE's scene needs a rectangle");
     let starts = contacts(pick, size, robots);
     let (sin, cos) = heading.sin_cos();
     let missed = std::rc::Rc::new(std::cell::Cell::new(0u32));
@@ -92,29 +94,6 @@ pub fn reorient(seed: u64, setup: &Setup, pick: &mut Rng, limit: f64, goal: Opti
         drift,
         time: run.world().time(),
     }
-}
-
-/// `run(seed)` for seeds 0 to `n` − 1 on two threads (each builds its own world), in seed order.
-pub fn over_seeds(n: u64, run: impl Fn(u64) -> Turned + Sync) -> Vec<(u64, Turned)> {
-    let run = &run;
-    let mut all: Vec<(u64, Turned)> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..2u64)
-            .map(|k| {
-                s.spawn(move || {
-                    (0..n)
-                        .filter(|seed| seed % 2 == k)
-                        .map(|seed| (seed, run(seed)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect()
-    });
-    all.sort_by_key(|(seed, _)| *seed);
-    all
 }
 
 /// Each robot's start on the outline `[a, b]` (object frame): its centre and the inward normal's

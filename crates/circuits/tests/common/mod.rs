@@ -107,6 +107,34 @@ pub fn object_scene(seed: u64, name: &str, spec: &ObjectSpec, heading: f64) -> (
     (run, body)
 }
 
+/// `run(seed)` for every seed of `seeds` on two threads (even seeds on one, odd on the other;
+/// each run builds its own world), returned in seed order.
+pub fn over_seeds<T: Send>(
+    seeds: std::ops::Range<u64>,
+    run: impl Fn(u64) -> T + Sync,
+) -> Vec<(u64, T)> {
+    let run = &run;
+    let mut all: Vec<(u64, T)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2u64)
+            .map(|k| {
+                let seeds = seeds.clone();
+                s.spawn(move || {
+                    seeds
+                        .filter(|seed| seed % 2 == k)
+                        .map(|seed| (seed, run(seed)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    all.sort_by_key(|(seed, _)| *seed);
+    all
+}
+
 /// How many of an experiment's seeds to run (seeds 0 to the count − 1): all `full` of them when
 /// `MOBOT_EXPERIMENTS=full` (`scripts/experiments` sets it; `EXPERIMENTS.md` holds those
 /// figures), else the first `ci`, the seeded subset `scripts/test` runs under the same
