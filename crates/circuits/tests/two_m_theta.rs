@@ -31,6 +31,7 @@ use std::rc::Rc;
 
 use mobot_circuits::{AlignParams, TwoMThetaParams, spr, two_m_theta};
 use mobot_core::MotionStatus;
+use mobot_sim::programs::robot_seed;
 
 use two_m_scene::{Run, all_runs, print_runs, push_params, push_straight, scene};
 
@@ -49,7 +50,7 @@ enum Policy {
 fn run(seed: u64, policy: Policy) -> Run {
     let mut s = scene(seed);
     let shifts = Rc::new(Cell::new(0u32));
-    for (id, _) in s.robots {
+    for (i, (id, _)) in s.robots.into_iter().enumerate() {
         let count = shifts.clone();
         match policy {
             Policy::TwoMTheta | Policy::TwoMThetaDefaults => s
@@ -58,6 +59,7 @@ fn run(seed: u64, policy: Policy) -> Run {
                     let p = TwoMThetaParams {
                         push: push_params(),
                         fine: policy == Policy::TwoMTheta,
+                        seed: robot_seed(seed, i),
                         ..TwoMThetaParams::default()
                     };
                     two_m_theta(&r, &p, |_| count.set(count.get() + 1)).await

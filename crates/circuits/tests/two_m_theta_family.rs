@@ -13,9 +13,10 @@
 //! Success is the experiment's: after 3 m the box has turned by at most 5° and drifted sideways
 //! by at most 150 mm, within the experiment's time. Failures are listed by kind: stalled (short
 //! of 3 m in time), turned (more than 5°), drifted (more than 150 mm). Asserted, what holds
-//! today: 60 % force-limited (the stalls are the pair's pushes ending at the force limit in
-//! turn while the box creeps, docs/notes/circuits-history.md, "The 2Mθ family") and 70 % at
-//! the defaults (the box turns while one robot steps and the other pushes it alone).
+//! today: 80 % force-limited (the remaining failures are mostly stalls: the pair's pushes out of
+//! step, which the protocol's random wait after a stall settles only in most draws;
+//! docs/notes/circuits-history.md, "The 2Mθ family") and 70 % at the defaults (the box turns
+//! while one robot steps and the other pushes it alone).
 //!
 //! Rerun: `MOBOT_EXPERIMENTS=full cargo test -p mobot-circuits --test two_m_theta_family --
 //! --nocapture` (40 draws, each printed); without it, `scripts/test` runs the first 12.
@@ -28,6 +29,7 @@ use std::cell::Cell;
 use std::rc::Rc;
 
 use mobot_circuits::{PushParams, Rng, TwoMThetaParams, two_m_theta};
+use mobot_sim::programs::robot_seed;
 
 use two_m_scene::{Draw, MAX_DRIFT_MM, MAX_HEADING_DEG, Run, TRAVEL, all_runs, envelope};
 
@@ -58,13 +60,14 @@ fn run(seed: u64, force: Force) -> Run {
         Force::Limited => s.pushes,
         Force::Defaults => [PushParams::default(); 2],
     };
-    for ((id, _), push) in s.robots.into_iter().zip(pushes) {
+    for (i, ((id, _), push)) in s.robots.into_iter().zip(pushes).enumerate() {
         let count = shifts.clone();
         s.run
             .spawn(id, move |r| async move {
                 let p = TwoMThetaParams {
                     push,
                     fine: true,
+                    seed: robot_seed(seed, i),
                     ..TwoMThetaParams::default()
                 };
                 two_m_theta(&r, &p, |_| count.set(count.get() + 1)).await
@@ -150,7 +153,7 @@ fn two_m_theta_on_boxes_and_pairs_from_the_envelope() {
         n,
         ok_limited,
         &format!(
-            "3 m, |heading change| ≤ 5°, |drift| ≤ 150 mm; {kinds} (asserted: 60 %; the issue's 90 % is not met)"
+            "3 m, |heading change| ≤ 5°, |drift| ≤ 150 mm; {kinds} (asserted: 80 %; the issue's 90 % is not met)"
         ),
         claim,
     );
@@ -165,7 +168,7 @@ fn two_m_theta_on_boxes_and_pairs_from_the_envelope() {
         claim,
     );
     assert!(
-        ok_limited * 10 >= 6 * n,
+        ok_limited * 10 >= 8 * n,
         "2Mθ family: {ok_limited}/{n} succeeded"
     );
     assert!(

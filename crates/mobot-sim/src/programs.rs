@@ -133,6 +133,7 @@ pub fn spawn(
                 step: p.step.map_or(d.step, |s| s as f32),
                 tolerance: p.tolerance.map_or(d.tolerance, |t| t as f32),
                 fine: p.fine.unwrap_or(d.fine),
+                seed,
                 ..d
             };
             runner.spawn(

@@ -10,7 +10,7 @@ use std::task::{Context, Poll, Waker};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use mobot_circuits::{AsyncOnlineParams, Path, PusherParams, Rng, Slide};
+use mobot_circuits::{AsyncOnlineParams, Path, PusherParams, Rng, Slide, TwoMThetaParams};
 use mobot_core::{MotionError, MotionStatus};
 
 use crate::errors::invalid;
@@ -157,6 +157,7 @@ pub(crate) fn start(w: &WorldCore, req: &CircuitReq) -> CircuitFuture {
             })
         }),
         Params::TwoMTheta(p) => Box::pin(async move {
+            let p = TwoMThetaParams { seed, ..p };
             match mobot_circuits::two_m_theta(&*core, &p, |_| {}).await {
                 Ok(never) => match never {},
                 Err(e) => Err(e),

@@ -329,7 +329,8 @@ fn two_m_theta(f: &mut Fields<'_>, p: &mut TwoMThetaParams) -> PyResult<()> {
     f.count("probes", &mut p.probes)?;
     f.num("probe_push", &mut p.probe_push)?;
     f.num("probe_wait", &mut p.probe_wait)?;
-    f.num("fine_tolerance", &mut p.fine_tolerance)
+    f.num("fine_tolerance", &mut p.fine_tolerance)?;
+    f.num("stall_backoff", &mut p.stall_backoff)
 }
 
 fn bracket(f: &mut Fields<'_>, p: &mut BracketParams) -> PyResult<()> {

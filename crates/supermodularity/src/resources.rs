@@ -864,10 +864,11 @@ pub fn measure(circuit: &str, seed: u64) -> Result<Resources, UnknownCircuit> {
         // robots step), 30 s.
         "two-m-theta" => {
             let (mut s, ids) = two_m_scene(seed, 0.18, 30.0);
-            for id in ids {
+            for (i, id) in ids.into_iter().enumerate() {
                 s.spawn(id, None, move |r, state| async move {
                     let p = TwoMThetaParams {
                         push: two_m_push(),
+                        seed: mobot_sim::programs::robot_seed(seed, i),
                         ..TwoMThetaParams::default()
                     };
                     sized(two_m_theta(&r, &p, |_| {}), &state).await?;

@@ -154,6 +154,14 @@
 //! still *turn* the object with less than f, so the object may turn a little while one robot is
 //! away; nothing in the protocol prevents that.
 //!
+//! The two can also stall each other. A push ramps its speed up, and of two velocity servos
+//! pushing one object the one whose ramp is ahead carries all of it; if that is more than its
+//! limit it stalls before the other's ramp catches up, and pushing again at once puts the other
+//! ahead in its turn. So after a stall a robot waits a random time below
+//! [`stall_backoff`](TwoMThetaParams::stall_backoff) (drawn from its own
+//! [`seed`](TwoMThetaParams::seed)) before it pushes again, as Ethernet settles contention
+//! without communication: sooner or later the two pushes start close enough together.
+//!
 //! [`measure_theta`]: crate::contact::measure_theta
 //! [`bracket_window`]: crate::bracket::bracket_window
 //! [`bracket_theta`]: crate::bracket::bracket_theta
@@ -170,6 +178,7 @@ use crate::align::{AlignParams, approach};
 use crate::bracket::{BracketParams, bracket_theta, bracket_window};
 use crate::contact::{BumperLayout, measure_theta, wrap};
 use crate::prim_push::{PushParams, prim_push};
+use crate::rng::Rng;
 
 /// Which way a robot steps along the face.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -233,6 +242,11 @@ pub struct TwoMThetaParams {
     /// `approx=?` for the active reading: a turn of more than this many degrees during a
     /// short push is a departure.
     pub fine_tolerance: f32,
+    /// After a push stalls, the robot waits a random time in `[0, stall_backoff)` s before it
+    /// pushes again (`0`: at once). See "Impediments" in the module docs.
+    pub stall_backoff: f32,
+    /// The robot's own seed for that wait: partners need different seeds.
+    pub seed: u64,
 }
 
 impl Default for TwoMThetaParams {
@@ -260,6 +274,8 @@ impl Default for TwoMThetaParams {
             probe_push: 15.0,
             probe_wait: 1.0,
             fine_tolerance: 0.5,
+            stall_backoff: 0.15,
+            seed: 0,
         }
     }
 }
@@ -402,6 +418,7 @@ async fn ring_loop<B: Bus>(
     // Without contact, the face is taken to be square ahead.
     let theta0 = measure_theta(r)?.map_or(0.0, |d| d.0);
     let mut carried = 0;
+    let mut backoff = Rng::new(p.seed);
     loop {
         let mut departure = Departure::new(layout, theta0, p, carried);
         let pushed = prim_push(r, &p.push, |s: &MotionStatus| departure.check(s)).await?;
@@ -412,9 +429,15 @@ async fn ring_loop<B: Bus>(
         let side = match pushed {
             Outcome::Until(sign) if sign > 0 => Shift::Left,
             Outcome::Until(_) => Shift::Right,
-            // Stalled at the force limit (the partner is away, or the pair is not enough yet):
-            // the object has not moved, so push again.
-            _ => continue,
+            // Stalled at the force limit (the partner is away, or the pair's pushes are out of
+            // step): the object has not moved, so push again, after a random wait.
+            _ => {
+                if p.stall_backoff > 0.0 {
+                    let wait = backoff.uniform(0.0, p.stall_backoff);
+                    r.sleep(Seconds(wait)).await?;
+                }
+                continue;
+            }
         };
         on_shift(side);
         shift(r, &steps.next(side), side).await?;

@@ -50,7 +50,7 @@ def two_m_theta_with(**params: Any) -> Program:
     """Protocol 2Mθ with settings ``TwoMThetaParams`` (push={...}, tolerance, settle, grace,
     rearm, back_off, step, turn_vel, turn_accel, move_vel, approach={...}, halve_on_reversal,
     min_step, fine, bracket={vel, accel, reach}, probes, probe_push, probe_wait,
-    fine_tolerance)."""
+    fine_tolerance, stall_backoff); each robot's seed is its own, as for ``mobot run``."""
     return _with("two-m-theta", params)
 
 

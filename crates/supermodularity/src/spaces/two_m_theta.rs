@@ -155,13 +155,20 @@ impl Config {
         };
         let mut bits = Vec::new();
         let (a, b) = MemoryLink::pair(64);
-        for (id, (place, mut link)) in ids.into_iter().zip([(Shift::Left, a), (Shift::Right, b)]) {
+        let places = [(Shift::Left, a), (Shift::Right, b)];
+        for (i, (id, (place, mut link))) in ids.into_iter().zip(places).enumerate() {
             let count = shifts.clone();
             let on_shift = move |_| count.set(count.get() + 1);
             match team {
-                Team::Theta => run.spawn(id, move |r| async move {
-                    scene::for_ever(two_m_theta(&r, &base, on_shift)).await
-                }),
+                Team::Theta => {
+                    let p = TwoMThetaParams {
+                        seed: mobot_sim::programs::robot_seed(self.seed, i),
+                        ..base
+                    };
+                    run.spawn(id, move |r| async move {
+                        scene::for_ever(two_m_theta(&r, &p, on_shift)).await
+                    })
+                }
                 Team::Communicating => {
                     bits.push(link.counter());
                     let p = TwoMCommunicatingParams {
