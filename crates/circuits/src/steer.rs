@@ -20,47 +20,19 @@
 //!
 //! # How a compliant robot steers an object
 //!
-//! A translation axis that resists nothing along the heading can exert no force along it, so
-//! through a frictional point contact (μ_c = 0.3) it can push the object only across its own
-//! heading, which the face's friction cone allows only when the wheels point within atan μ_c of
-//! *along* the face. A free-rolling Steerer whose wheels point roughly along the object's travel
-//! is therefore simply pushed out of the way and steers nothing ([`Compliance::Free`],
-//! `Drive::Compliant`: in tests/steer.rs it follows its path while the box goes on nearly
-//! straight, 0/20 runs turning it through the 90° arc).
+//! A free-rolling Steerer ([`Compliance::Free`]) can push the object only across its own
+//! heading, and is simply pushed out of the way. What steers is a drive train that resists
+//! being back-driven ([`Compliance::Brake`], the default): the translation axis holds still but
+//! yields to any push above a small force ([`SteerParams::compliance`], 50 N), and that force,
+//! applied where the Steerer sits on the leading face, turns the object toward the side it has
+//! rolled to, as a tow bar turns a trailer. The Pusher pays for the brake: it must push the
+//! object's floor friction plus the brake within its own force limit. A Pusher `y_p` off the
+//! middle of the trailing face is recovered only while `y_p·(F + N) < (w/2)·N` (floor friction
+//! `F`, brake `N`, face width `w`); why 50 N, and what 40 and 60 N did: docs/notes/steer.md.
 //!
-//! What steers is a drive train that resists being back-driven ([`Compliance::Brake`], the
-//! default): the translation axis holds still but yields to any push above a small force
-//! (50 N). That force, applied where the Steerer sits on the leading face, turns the object
-//! toward the side the Steerer has rolled to, as a tow bar turns a trailer, and the face's
-//! friction drags the front that way too. The wheels choose where the Steerer rolls, so the
-//! leading face follows the path while the Pusher keeps pushing square to the trailing face.
-//! The price is that the Pusher must push the object's floor friction plus the brake (see
-//! below).
-//!
-//! # How strong a brake: a poorly placed Pusher (Figure 11)
-//!
-//! A Pusher `y_p` off the middle of the trailing face, pushing with force `P` (the floor
-//! friction `F` plus the brake `N`), turns the object the wrong way with a moment `y_p·P`. The
-//! Steerer answers only by where it sits: rolled `y_s` along the leading face it turns the object
-//! back with `y_s·N` (and a little more through the face's friction). It can roll at most half the
-//! face before it rolls off the end and steers nothing, so the pair recovers only while
-//! `y_p·(F + N) < (w/2)·N`, i.e. `y_p < (w/2)·N/(F + N)`. For the 800 mm face of the standard box
-//! (98 N of floor friction) a 40 N brake allows `y_p` up to 116 mm, 50 N up to 135 mm, 60 N up
-//! to 152 mm; the floor's resistance to turning the box adds some margin beyond each. Measured
-//! in tests/steer.rs with the Pusher 120-200 mm off the middle: 9/20 at 40 N (every failure is
-//! the Steerer rolling off the end of the leading face while the box turns the wrong way),
-//! 19/20 at 50 N, 20/20 at 60 N. The brake is the Pusher's to pay: it must push `F + N` within
-//! its own force limit, and at 60 N a Pusher that has just traded roles in a back-and-fill
-//! (tests/pusher_steerer.rs) stalls for good in 9/20 runs. 50 N is the default: with TOMMY's
-//! 180 N, objects of less than 130 N of floor friction, less the friction of the faces on the
-//! robots (near 130 N the Pusher cannot start the object at all).
-//!
-//! The robot never commands a speed, so it is compliant in the sense of property 5. Both kinds
-//! are the core's `'compliant` motion keyword, run in parallel with the heading servo:
-//! `r.translate().compliant(50.0)` (the brake: the axis stopped at a low torque limit, which
-//! yields at that limit without an impediment, a stopped axis does not stall) or
-//! `.compliant(0.0)` (free). The motion claims the translation axis while steering and puts its
-//! `'torque` back when steering ends.
+//! Both kinds are the core's `'compliant` motion keyword, run in parallel with the heading
+//! servo: `r.translate().compliant(50.0)` (the brake) or `.compliant(0.0)` (free). The robot
+//! never commands a speed, so it is compliant in the sense of property 5.
 //!
 //! # The path and the robot's frame
 //!
@@ -124,8 +96,8 @@ pub(crate) fn at_least_zero(name: &'static str, value: f32) -> Result<f32, ArgEr
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Compliance {
     /// The axis holds still but yields to any push above `torque` (translate-torque units): the
-    /// force a back-driven drive train resists with. The default, 50 (see the module docs for
-    /// why).
+    /// force a back-driven drive train resists with. The default, 50 (why: docs/notes/steer.md,
+    /// "How strong a brake").
     Brake {
         /// The force it yields at.
         torque: f32,

@@ -10,89 +10,32 @@
 //!
 //! [`async_online`] is that loop, one `.await` after another; it sees only its own robot.
 //!
-//! # One sense of rotation
+//! - **One sense of rotation.** Every robot slides the same way along whatever face it is on
+//!   ([`PushTrackParams::slide`], left by default), so each imparts torque of the same sign and
+//!   the object turns clockwise. On the first half of a long face the push turns it the wrong
+//!   way, so the push-track carries section 5.2.1's "independent sensor": it also ends when the
+//!   contact's bearing comes within [`cone`](AsyncOnlineParams::cone) of the heading, and the
+//!   robot grazes on toward the middle of the face.
+//! - **Tracking the face.** When the bumpers read the heading
+//!   [`retrack`](AsyncOnlineParams::retrack) (20°) further off the normal than the pushing angle,
+//!   the robot turns back to the pushing angle and pushes on ("the robots try to maintain the
+//!   push-tracking state"); `retrack = 0` is the report's held heading.
+//! - **Where a spin lands.** The spin turns back to at most
+//!   [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal (from
+//!   [`Pushed::off_normal`]) before it clears the corner, so it lands along the next face, not on
+//!   its corner. A spin that finds no face is followed by a search: by sonar
+//!   ([`seek`](crate::seek::seek)), or by touch toward where the robot last pushed
+//!   ([`seek_toward`]) on a robot without sonar.
+//! - **When the object comes back.** A recontact less than
+//!   [`regraze_along`](AsyncOnlineParams::regraze_along) along the face is not the end of a
+//!   graze: it grazes again, at most [`regraze`](AsyncOnlineParams::regraze) times (two robots
+//!   pushing against each other from opposite faces otherwise alternate for good).
+//! - **Speeds.** The defaults are quicker than the circuits' own (push 120 mm/s, turns 45°/s, no
+//!   centring sweep in align), because a couch takes many minutes to turn three times.
 //!
-//! Every robot slides the same way along whatever face it is on ([`PushTrackParams::slide`],
-//! left by default), so each imparts torque of the same sign: sliding left along a face, the
-//! robot's force lies left of the centre of friction once it has passed the middle of the face,
-//! and the friction it drags the face with points left too, so the object turns clockwise
-//! (seen from above) and the robots walk round it clockwise, face after face.
-//!
-//! The exception is the first half of a face, entered at its right end after a spin: there the
-//! normal force lies *right* of the centre and turns the object the wrong way. On a short face
-//! the drag's lever arm (half the long side) outweighs it; on a long face it does not (on the
-//! couch a robot 150 mm from a corner pushes with a 765 mm arm the wrong way against the drag's
-//! 380 mm). Worse, that is unstable: the object turning counter-clockwise turns the face under
-//! the robot's held heading until the push falls inside the friction cone, the robot stops
-//! sliding, and it goes on turning the object the wrong way at its full lever arm, and then
-//! slides *right*, off the wrong end (tests/spin.rs saw a lone robot turn a box either way by
-//! seed; a first version of this protocol, without the sensor below, turned the couch
-//! counter-clockwise in 4 of 6 seeds).
-//!
-//! So the push-track here carries section 5.2.1's "independent sensor [...] to detect the
-//! situation where the robot applies a force that is within the friction cone at the point of
-//! contact. (graze) [...] can then be invoked to place the robot to B', for a better lever arm":
-//! [`push_track_sensing`] also ends when the contact's bearing (the face normal, from the
-//! bumpers) has come within [`cone`](AsyncOnlineParams::cone) of the heading, and the robot then
-//! grazes on, as after an impediment, toward the middle of the face and past it. A spin lands
-//! where the next slide imparts the same sign, or the sensor moves the robot on until it does.
-//!
-//! # Tracking the face
-//!
-//! The report's push-track holds the heading that align set for the whole push. The object
-//! turns under it (that is the point), so the push drifts off the pushing angle toward the
-//! tangent: by the end of a face 60-80° off the normal, where it mostly drags the face along.
-//! Section 5.2 says "the robots try to maintain the push-tracking state", and so this
-//! push-track does: when the bumpers read the heading [`retrack`](AsyncOnlineParams::retrack)
-//! (20°) further off the normal than the pushing angle, the push pauses, the robot turns back
-//! to the pushing angle in place, and pushes on (the same push: it still ends only on a contact
-//! break, an impediment or the cone sensor). That nearly doubles the rate at every robot count
-//! and makes two robots faster than one (figures below); `retrack = 0` is the report's held
-//! heading. At 10° it fires on the 45° switch alone and re-aims without end; at 30° only a
-//! corner's 75° reading fires it.
-//!
-//! # Where a spin lands
-//!
-//! By the time a robot slides off the end of a face, the object has usually turned clockwise under
-//! its heading since the last re-aim, so the heading is more than the push-track angle off the face
-//! normal (about 55° at most with tracking, 60-80° with the held heading). [`spin`] clears the
-//! corner along the heading and turns a fixed angle; from such a heading it would clear sideways
-//! and come back to the corner. So the protocol measures the angle from the last bumper reading on
-//! the face ([`Pushed::off_normal`]), turns back to at most
-//! [`clear_angle`](AsyncOnlineParams::clear_angle) off the old normal, and spins with a turn of a
-//! right angle plus that, clearing [`SpinParams::clear`] (400 mm: the landing is then 120-280 mm
-//! along the next face, not on its corner). A spin that finds no face (the object moved while the
-//! robot went round) is followed by a sonar search ([`seek`](crate::seek::seek)): scan the ring,
-//! turn to the nearest extended surface (not another robot standing still) and approach it; a robot
-//! without sonar (CAMEL) searches by touch toward where it last pushed ([`seek_toward`],
-//! [`touch_search`](crate::touch_search)).
-//!
-//! # When the object comes back
-//!
-//! Two robots on the two short faces, each in the half it entered, push against each other:
-//! their normal forces cancel and the couple their drags make is inside the couch's limit
-//! surface, so it does not move and both push-tracks end in an impediment. Each graze backs off,
-//! and while it turns the other robot's push (no longer opposed) brings the couch back to it, so
-//! the graze "recontacts" where it started, with no longer lever arm, and the two alternate for
-//! good (under floor friction that let a stuck object creep, the couple used to turn the couch
-//! slowly out of it; under an exact stick it does not). So a recontact that took the robot less
-//! than [`regraze_along`](AsyncOnlineParams::regraze_along) along the face (by its odometry) is
-//! not the end of the graze: it grazes again from the new contact, at most
-//! [`regraze`](AsyncOnlineParams::regraze) times. The second graze usually falls while the
-//! other robot grazes too, and takes the robot past the middle of its face.
-//!
-//! # Speeds
-//!
-//! The defaults are quicker than the circuits' own (push 120 mm/s, approach 120 mm/s, turns
-//! 45°/s, no centring sweep in align: the push-track angle need not be exact) because a couch
-//! takes many minutes to turn three times.
-//!
-//! # Measured
-//!
-//! tests/async_online.rs measures it (couches of 20-30 kg from random starting contacts, one to
-//! four robots, one halted mid-run), tests/portability.rs on CAMEL; their rows in EXPERIMENTS.md
-//! say what each asserts. Past figures, the robot-count analysis and the twenty changes tried
-//! against it are in docs/notes/circuits-history.md.
+//! Why each of these, with the mechanics behind them: docs/notes/async-online.md.
+//! tests/async_online.rs, tests/async_online_family.rs and tests/portability.rs measure it
+//! (EXPERIMENTS.md says what each asserts).
 //!
 //! # Stopping
 //!
@@ -331,7 +274,8 @@ pub async fn async_online_observed<B: Bus>(
 /// [`regraze`](AsyncOnlineParams::regraze) times) while a recontact has not taken the robot
 /// [`regraze_along`](AsyncOnlineParams::regraze_along) along the face: the object came back to
 /// the robot while it backed off and turned (another robot pushed it there), so the contact is
-/// the one the push was impeded at, not one with a longer lever arm (see the module docs).
+/// the one the push was impeded at, not one with a longer lever arm
+/// (docs/notes/async-online.md, "When the object comes back").
 async fn graze_along<B: Bus>(
     r: &Robot<B>,
     p: &AsyncOnlineParams,
@@ -367,7 +311,8 @@ async fn graze_along<B: Bus>(
 }
 
 /// `(spin)` round the end of the face, from a heading `off_normal` degrees off its normal toward
-/// the slide side, then [`seek_toward`] until the object is found again (see the module docs).
+/// the slide side, then [`seek_toward`] until the object is found again
+/// (docs/notes/async-online.md, "Where a spin lands").
 async fn spin_round<B: Bus>(
     r: &Robot<B>,
     p: &AsyncOnlineParams,

@@ -18,152 +18,34 @@
 //!
 //! [`two_m_theta`] is that program: θ₀ ← [`measure_theta`]; repeat: [`prim_push`] until θ(t) is
 //! not approximately θ₀, the predicate's value (the sign of θ(t) − θ₀) being the push's result;
-//! then [`shift`] left if it is positive, else right. With [`fine`](TwoMThetaParams::fine) set
-//! (the experiment sets it; the default is off, see the field) its first push is read with the
-//! finer, active θ of [`bracket`](mod@crate::bracket) (see "The first push, read actively"
-//! below); every push after it is read from the ring, as Figure 12's loop.
+//! then [`shift`] left if it is positive, else right.
 //!
-//! # What θ is, and its resolution
+//! - θ is the bearing of the contact on the bumper ring, read with the heading *held* (the
+//!   fixed line of pushing), so θ(t) − θ₀ is how far the object has turned (Figure 4). On a
+//!   12-switch ring it reads 0 until the face has turned about 3°, then ±15°;
+//!   [`tolerance`](TwoMThetaParams::tolerance) (5°) is `approx=?`.
+//! - A positive departure (the object turns counter-clockwise: its centre of friction has moved
+//!   left of what the pair can hold) sends both robots **left**, towards it, as the two-finger
+//!   strategy does; both see the same sign, so they step the same way without talking.
+//! - With the heading held a shift does not make θ read θ₀ again, so the departure that caused
+//!   it is carried into the pushes after it ([`grace`](TwoMThetaParams::grace),
+//!   [`rearm`](TwoMThetaParams::rearm)); only a fresh departure ends a push.
+//! - With [`fine`](TwoMThetaParams::fine) (the experiment sets it; off by default) the first
+//!   push is short and read actively ([`bracket_theta`], about 0.1°), so the pair steps at ~1.4°
+//!   of turn instead of ~4°; every push after it is read from the ring, as Figure 12's loop.
+//! - translate-left/right on a synchro drive is [`shift`]: back off, turn 90°, step
+//!   [`step`](TwoMThetaParams::step) along the face, turn back, [`approach`]. No re-align: that
+//!   would throw away the line θ₀ was measured against.
+//! - A stalled push (the partner is away shifting, or the two pushes are out of step) is an
+//!   impediment, and the robot pushes again after a random wait below
+//!   [`stall_backoff`](TwoMThetaParams::stall_backoff), drawn from its own
+//!   [`seed`](TwoMThetaParams::seed).
 //!
-//! θ is the bearing of the contact on the bumper ring ([`measure_theta`]): the direction of the
-//! face's inward normal seen from the robot's heading, positive when it lies to the robot's left
-//! (counter-clockwise). The robot pushes with its heading *held* (prim-push leaves the rotation
-//! axis stopped, and a shift turns by +90° and back by −90° on the same encoder, so it comes back
-//! to the same heading up to encoder noise): the heading is the fixed line of pushing, and θ(t) −
-//! θ₀ is how far the object has turned since the start, as Figure 4 draws it. A disc touches a
-//! flat face at one point, on the ray of the face normal; TOMMY's front pair (±15°) stays closed
-//! only while that ray is within atan(0.052) ≈ 2.98° of the heading, so on a 12-switch ring θ
-//! reads 0 until the face has turned by about 3°, then jumps to ±15° (one front switch alone).
-//! **The servo's resolution is therefore ~3° of object rotation**; `approx=?` is
-//! [`TwoMThetaParams::tolerance`] (5°: anything below half the 15° jump).
-//!
-//! # The sign convention, and why it straightens the object
-//!
-//! Push along +x with the robots' headings. If the object turns counter-clockwise, its face
-//! normal turns counter-clockwise with it: to the robots' left, θ(t) − θ₀ > 0. Two pushers that
-//! are both in contact and both pushing fix the object's rotation by their speeds (MECHANICS.md
-//! §4), so a steady turn means that one of them has reached its force limit (prim-push's
-//! `'torque`) and the other is winning: the object turns counter-clockwise about the stalled
-//! pusher when the pushing force lies to the *right* of the centre of friction, i.e. the centre
-//! of friction has moved left of what the pair can hold. The cure is the two-finger strategy's
-//! ("if τ < 0 move the fingers to the right; else, move the fingers to the left"): both robots
-//! move **left**, towards the centre of friction, so the positive sign means translate-left, as
-//! Figure 12 says; clockwise (negative) means translate-right. Both robots see the same sign,
-//! because the face turns the same for both, so they shift the same way without talking.
-//!
-//! Because the heading is held, a shift does not make θ read θ₀ again: the robot comes back
-//! to the face with its original heading, and while the object is still turned by more than
-//! ~3° the same departure is still there. Read literally, "push until θ(t) ≠ θ₀" would then end
-//! every push at its first tick and the robots would walk off the face. So the departure that
-//! caused the last shift is *carried* into the pushes after it and does not end them (unless a
-//! push has gone [`grace`](TwoMThetaParams::grace) mm, by default never): only a *fresh*
-//! departure does, one after θ has read θ₀ again for [`rearm`](TwoMThetaParams::rearm) mm of
-//! pushing. The carried sign is the robot's memory of its last shift, not a fresh reading when
-//! the push begins: a robot pressing back onto a face turned just past the ~3° threshold closes
-//! both front switches for a moment (the ring gives a little), reads θ₀ for ~0.2 s, and with
-//! the start reading as the reference it took the next +15° for a fresh departure and stepped a
-//! second time, alone, while its partner turned the box away (seed 4 of the experiment; the
-//! `rearm` distance is what tells that flicker from a real return).
-//!
-//! The sequence is therefore: the object turns by ~3°, both robots step toward the centre of
-//! friction, the pair now straddles it (both forces within the limit) and the object stops
-//! turning, at the heading it had reached; if a later push turns it back through θ₀ and ~3°
-//! beyond, the robots step the other way. The object's line of travel is the held headings',
-//! +x, and its heading is held where the reaction left it: the ~3° resolution plus what it
-//! turned while the robots reacted, plus what it creeps afterwards. The creep is the robots'
-//! unequal progress (their encoders' scale errors, 0.3 % each), either way, and the ring cannot
-//! see it, since it reads +15° from ~3° to ~28°. That is why the first push is read actively
-//! (see below): a lower held angle leaves room for the creep.
-//!
-//! # What the physics allows: which offsets can be held at all
-//!
-//! Two pushers `d` apart, each limited to `F`, on an object of floor friction `f = μ m g`, hold
-//! it straight only while its centre of friction lies within `w = d (F/f − ½)` of their
-//! midpoint (moment balance of two forces on one face). In the experiment (d = 600 mm,
-//! F = 70 N, f = 98 N) w ≈ 129 mm; effectively ~122 mm (SPR starts to fail there). The midpoint
-//! can go as far as the contacts can along the 1200 mm face, |midpoint| < 600 − 300 mm (less a
-//! margin for the contact to stay clear of the corner), so every offset up to |cof| ≈ 400 mm
-//! (a third of the face) can be held straight, the whole ±20 % (±240 mm) among them. Turning a
-//! box *back* needs more: the pair's window must lie wholly past the centre of friction,
-//! midpoint beyond cof + w, which the face allows only for |cof| ≲ 300 − 129 ≈ 170 mm. So for
-//! larger offsets a turn, once made, can only be stopped, not undone: the protocol has to stop
-//! it at the first step, near the 3° threshold.
-//!
-//! # The first push, read actively
-//!
-//! The ring's ~3° is what the ring loop's failures come from. When the centre of friction lies
-//! beyond the pair's window the box turns as soon as it moves, fast (one robot is stalled at its
-//! force limit and the other turns the box about it), and the two robots see the ring open at
-//! slightly different angles (their headings differ by their start jitter), so the first to step
-//! leaves the other turning the box alone. With the ring alone the box is held a little past the
-//! ring's ~3° after the first step, and its creep afterwards (either way, the robots' encoder
-//! scale errors) can take it past 5°. For the larger offsets that creep cannot be undone (see
-//! above: the pair's window cannot be moved past the centre of friction), only a lower held
-//! angle helps.
-//!
-//! So, read with align as the report's orientation sensor ("the relative orientation sensor is
-//! implemented by using the circuit (align)"), actively: [`bracket_window`] sweeps the front
-//! pair's window edge to edge and takes its middle, the face normal to about 0.1° (tests/
-//! bracket.rs measures it against the world's truth). Each robot first squares its heading to
-//! that normal (so the line of pushing is the normal, and the ring's window is centred on it for
-//! both robots alike); then its first push is short,
-//! [`probe_push`](TwoMThetaParams::probe_push) (15 mm, in which the box turns by at most 15/600
-//! rad ≈ 1.4°), it waits [`probe_wait`](TwoMThetaParams::probe_wait) (1 s: its partner's push
-//! has ended or stalled too, and the box is at rest), and reads θ again by [`bracket_theta`]. A
-//! change beyond [`fine_tolerance`](TwoMThetaParams::fine_tolerance) (0.5°) is the departure,
-//! and the robot shifts by its sign; both read the same box at rest, so both shift, at ~1.4°
-//! instead of ~4°. Then Figure 12's loop on the ring, unchanged. That is
-//! [`probes`](TwoMThetaParams::probes) = 1.
-//!
-//! tests/two_m_theta.rs measures 2Mθ against SPR on 80 seeds (`scripts/experiments` writes the
-//! current figures to EXPERIMENTS.md); past figures and what was tried are in
-//! docs/notes/circuits-history.md.
-//!
-//! # Limits of the ring loop
-//!
-//! If one step does not bring the centre of friction inside the pair's window, the object keeps
-//! turning and, with the default infinite grace, the push never ends (the box turns away). A
-//! finite grace makes the robots step again on a persisting departure, but a box held straight
-//! at 4° is a persisting departure too, so the robots hunt across the window. The robots also
-//! read the departure at slightly different object angles (their held headings differ by up to
-//! 2° from their start jitter), so sometimes only one of them steps, and the other, pushing
-//! alone, turns the box on. What remains after the active first push is that hunting, when a
-//! run's offset puts the pair near the edge of its window after the first step.
-//!
-//! # translate-left/right on a synchro drive
-//!
-//! TOMMY translates only along its heading, so a sideways step along the face is [`shift`]:
-//! back off by [`back_off`](TwoMThetaParams::back_off) (so the step does not drag along the face),
-//! rotate 90° toward the side, translate [`step`](TwoMThetaParams::step), rotate back by 90°,
-//! then [`approach`] (forward until a switch closes, then press by the bumper travel). It does
-//! *not* re-align: aligning would turn the robot's heading onto the turned face and throw away the
-//! reference that θ₀ was measured against (that is SPR, which has no reference).
-//!
-//! The step: one step moves the pair's midpoint by [`step`](TwoMThetaParams::step), so a step
-//! below `2w` cannot jump over the window, and one step stops the turn for every offset from
-//! the window's edge (`w`) to `w + step`. For the experiment's ±20 % (offsets beyond the window
-//! run from ~122 mm to 240 mm) one step does it if it is at least 240 − 122 = 118 mm and at most
-//! 2 × 122 = 244 mm; the default 150 mm lies in between (32 mm spare at 240 mm). The robots know
-//! none of these numbers, so it is a parameter.
-//!
-//! # Impediments
-//!
-//! When one robot is away shifting, the other cannot translate the object alone (at the
-//! experiment's force limit); its push stalls, which is an impediment, and the protocol pushes
-//! again (the object is quasi-static and the partner will be back). A lone off-centre pusher can
-//! still *turn* the object with less than f, so the object may turn a little while one robot is
-//! away; nothing in the protocol prevents that.
-//!
-//! The two can also stall each other. A push ramps its speed up, and of two velocity servos
-//! pushing one object the one whose ramp is ahead carries all of it; if that is more than its
-//! limit it stalls before the other's ramp catches up, and pushing again at once puts the other
-//! ahead in its turn. So after a stall a robot waits a random time below
-//! [`stall_backoff`](TwoMThetaParams::stall_backoff) (drawn from its own
-//! [`seed`](TwoMThetaParams::seed)) before it pushes again, as Ethernet settles contention
-//! without communication: sooner or later the two pushes start close enough together.
+//! Why each of these, which centre-of-friction offsets a pair can hold at all (within
+//! `d (F/f − ½)` of its midpoint), and the ring loop's limits: docs/notes/two-m-theta.md.
+//! tests/two_m_theta.rs and tests/two_m_theta_family.rs measure it (EXPERIMENTS.md).
 //!
 //! [`measure_theta`]: crate::contact::measure_theta
-//! [`bracket_window`]: crate::bracket::bracket_window
 //! [`bracket_theta`]: crate::bracket::bracket_theta
 //! [`prim_push`]: crate::prim_push::prim_push
 //! [`approach`]: crate::align::approach
@@ -201,8 +83,8 @@ pub struct TwoMThetaParams {
     pub settle: u32,
     /// How far a push goes on while θ(t) still differs from θ₀ the same way as when it began
     /// (the departure that caused the last shift) before that departure ends it, mm. Default
-    /// `f32::INFINITY`: only a fresh departure ends a push (see the module docs for why, and for
-    /// what finite values did in the experiment).
+    /// `f32::INFINITY`: only a fresh departure ends a push (why, and what finite values did:
+    /// docs/notes/two-m-theta.md, "The sign convention" and "Limits of the ring loop").
     pub grace: f32,
     /// How far a push must go with θ(t) reading θ₀ again before a later departure counts as
     /// fresh, mm (a robot pressing onto a face turned just past the threshold reads θ₀ for a
@@ -243,7 +125,7 @@ pub struct TwoMThetaParams {
     /// short push is a departure.
     pub fine_tolerance: f32,
     /// After a push stalls, the robot waits a random time in `[0, stall_backoff)` s before it
-    /// pushes again (`0`: at once). See "Impediments" in the module docs.
+    /// pushes again (`0`: at once): docs/notes/two-m-theta.md, "Impediments".
     pub stall_backoff: f32,
     /// The robot's own seed for that wait: partners need different seeds.
     pub seed: u64,
