@@ -107,30 +107,33 @@ pub fn object_scene(seed: u64, name: &str, spec: &ObjectSpec, heading: f64) -> (
     (run, body)
 }
 
-/// `run(seed)` for every seed of `seeds` on two threads (even seeds on one, odd on the other;
-/// each run builds its own world), returned in seed order.
+/// `run(seed)` for every seed of `seeds` on two workers, returned in seed order. A worker takes
+/// the next seed when it is free (runs differ in length by minutes), and each run has a thread of
+/// its own: it builds its world inside it, and nothing an earlier run left in a thread (e.g.
+/// `std`'s per-thread hash keys) reaches it, so a run's figures depend only on its seed.
 pub fn over_seeds<T: Send>(
     seeds: std::ops::Range<u64>,
     run: impl Fn(u64) -> T + Sync,
 ) -> Vec<(u64, T)> {
-    let run = &run;
-    let mut all: Vec<(u64, T)> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..2u64)
-            .map(|k| {
-                let seeds = seeds.clone();
-                s.spawn(move || {
-                    seeds
-                        .filter(|seed| seed % 2 == k)
-                        .map(|seed| (seed, run(seed)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect()
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicU64, Ordering};
+    let next = AtomicU64::new(seeds.start);
+    let done = Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| {
+                loop {
+                    let seed = next.fetch_add(1, Ordering::Relaxed);
+                    if seed >= seeds.end {
+                        break;
+                    }
+                    let r = std::thread::scope(|one| one.spawn(|| run(seed)).join().unwrap());
+                    done.lock().unwrap().push((seed, r));
+                }
+            });
+        }
     });
+    let mut all = done.into_inner().unwrap();
     all.sort_by_key(|(seed, _)| *seed);
     all
 }

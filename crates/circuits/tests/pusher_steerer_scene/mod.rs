@@ -3,9 +3,6 @@
 //! cross-track errors; seeds run on two worker threads.
 #![allow(dead_code)]
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use mobot_circuits::Path;
 use mobot_core::bus::Pose as CorePose;
 use mobot_core::units::{Degrees, Millimetres};
@@ -235,26 +232,11 @@ pub fn cross_track(path: &Path, points: impl Iterator<Item = [f32; 2]>) -> (f64,
     (max, (sq / n.max(1) as f64).sqrt())
 }
 
-/// Runs `job(k)` for every k in `0..n` on two workers, each job in a thread of its own (so
-/// nothing left in a thread by an earlier run reaches a later one); results in order of k.
-pub fn in_parallel<T: Send + 'static>(n: u64, job: fn(u64) -> T) -> Vec<T> {
-    let next = AtomicUsize::new(0);
-    let done = Mutex::new(Vec::new());
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed) as u64;
-                    if k >= n {
-                        break;
-                    }
-                    let r = std::thread::spawn(move || job(k)).join().unwrap();
-                    done.lock().unwrap().push((k, r));
-                }
-            });
-        }
-    });
-    let mut done = done.into_inner().unwrap();
-    done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, r)| r).collect()
+/// Runs `job(k)` for every k in `0..n` (`common::over_seeds`: two workers, each job in a thread of
+/// its own); results in order of k.
+pub fn in_parallel<T: Send>(n: u64, job: fn(u64) -> T) -> Vec<T> {
+    crate::common::over_seeds(0..n, job)
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect()
 }

@@ -9,8 +9,6 @@
 
 use std::cell::Cell;
 use std::rc::Rc;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use mobot_circuits::{PushParams, Rng, Shift};
 use mobot_sim::runner::{RobotId, Runner};
@@ -226,10 +224,9 @@ pub fn push_straight(seed: u64, mut s: Scene, shifts: &Rc<Cell<u32>>, bits: &Rc<
     }
 }
 
-/// Every seed under every policy, on two workers (the machine has two cores). Each run gets a
-/// thread of its own: the world is built inside it, and nothing a previous run left in a thread
-/// (e.g. `std`'s per-thread hash seeds) can reach it, so a run's figures depend only on its seed
-/// and policy. Returns each policy's runs in seed order.
+/// Every seed under every policy (`common::over_seeds`: two workers, each run in a thread of its
+/// own, so a run's figures depend only on its seed and policy). Returns each policy's runs in
+/// seed order.
 pub fn all_runs<P: Copy + PartialEq + Send + Sync + 'static>(
     policies: &[P],
     seeds: u64,
@@ -239,26 +236,13 @@ pub fn all_runs<P: Copy + PartialEq + Send + Sync + 'static>(
         .iter()
         .flat_map(|&p| (0..seeds).map(move |k| (k, p)))
         .collect();
-    let next = AtomicUsize::new(0);
-    let done = Mutex::new(Vec::new());
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&(seed, policy)) = jobs.get(i) else {
-                        break;
-                    };
-                    let r = std::thread::spawn(move || run(seed, policy))
-                        .join()
-                        .unwrap();
-                    done.lock().unwrap().push((policy, r));
-                }
-            });
-        }
-    });
-    let mut done = done.into_inner().unwrap();
-    done.sort_by_key(|(_, r)| r.seed);
+    let done: Vec<(P, Run)> = crate::common::over_seeds(0..jobs.len() as u64, |i| {
+        let (seed, policy) = jobs[i as usize];
+        (policy, run(seed, policy))
+    })
+    .into_iter()
+    .map(|(_, r)| r)
+    .collect();
     policies
         .iter()
         .map(|&p| {
