@@ -34,7 +34,7 @@
 //! | graze | 93/100 | [0.86, 0.97] |
 //! | spin | 82/100 | [0.73, 0.88] |
 //! | steer | 40/40 | [0.91, 1.00] |
-//! | 2Mθ | 21/40 | [0.37, 0.67] |
+//! | 2Mθ | 24/40 | [0.45, 0.74] |
 //! | communicating 2M (footnote 2) | 27/40 | [0.52, 0.80] |
 //! | Pusher/Steerer | 40/40 | [0.91, 1.00] |
 //!
@@ -42,7 +42,7 @@
 //! near complete but for an edge each (a second robot in graze's way; spin from straight out of
 //! a corner); the Steerer and Pusher/Steerer complete; 2Mθ, on relocated starts and centres of
 //! friction, well below its experiment, and the communicating pair on the same configurations
-//! above it (27 against 21; the intervals overlap).
+//! above it (27 against 24; the intervals overlap).
 //! Each space's module says what failed and why.
 //!
 //! `--seed`, `--model camel` and `--model any` rerun the measurement on another seed or relocated
