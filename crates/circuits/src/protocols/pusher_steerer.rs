@@ -19,54 +19,24 @@
 //!
 //! # Role trading (section 5.3.2)
 //!
-//! [`pusher_steerer`] gives each robot both roles and a *plan*: a list of legs, each a [`Path`]
-//! for the centre of the robot that steers it. Both robots get the same plan; one starts as the
-//! Steerer (it steers legs 0, 2, 4, ...), the other as the Pusher (it steers legs 1, 3, ...).
-//! At each leg's end the system reverses direction ("back-and-fill") by trading roles. Both
-//! robots face the object all the time (the Steerer is pushed backward, see [`steer`]), so a
-//! trade is a change of program only: neither turns round or moves to another face.
+//! [`pusher_steerer`] gives both robots the same *plan*, a list of legs (each a [`Path`] for the
+//! centre of the robot that steers it), and each a first [`Role`]: the Steerer steers legs 0, 2,
+//! 4, ..., the Pusher legs 1, 3, .... At each leg's end they trade roles ("back-and-fill"); both
+//! face the object all the time, so a trade is a change of program only. Without communication:
 //!
-//! How each knows when to trade, without communication:
+//! - **Steerer → Pusher** at the end of its leg (its own odometry): it brakes, waits
+//!   [`hold`](PusherSteererParams::hold) s, and pushes.
+//! - **Pusher → Steerer** when its push stalls: it yields, compliant, for up to
+//!   [`yield_time`](PusherSteererParams::yield_time) s; pushed back by
+//!   [`trade_push`](PusherSteererParams::trade_push) mm, it steers the next leg, else it pushes
+//!   again. In the plan's last leg, two unanswered yields end its program.
+//! - A Pusher yields only after [`trade_min_travel`](PusherSteererParams::trade_min_travel) mm of
+//!   pushing in its current stint: the asymmetry that keeps the two from yielding to each other.
 //!
-//! - **Steerer → Pusher**: its own odometry says it has reached the end of its leg. It brakes
-//!   (holds its translation at full torque), which stops the object, waits
-//!   [`hold`](PusherSteererParams::hold) seconds, and starts pushing.
-//! - **Pusher → Steerer**: the object stops (its push stalls at its force limit: an
-//!   impediment), so it *yields*: it leaves its translation compliant and waits up to
-//!   [`yield_time`](PusherSteererParams::yield_time) seconds. If it is pushed back by
-//!   [`trade_push`](PusherSteererParams::trade_push) mm, its partner has become the Pusher, and
-//!   it steers the next leg. If not, the stall had another cause (a heavy spot, a jam): it
-//!   pushes again. In the plan's last leg, two unanswered yields with less than `trade_push` mm
-//!   of pushing between them mean the Steerer has braked at the end of the plan (the object is
-//!   held fast), and the Pusher's program ends. One is not enough: a push that moved the object
-//!   and then stalled stalled on something else, and is made again (a stall against the
-//!   Steerer's brake plus the floor friction, near the Pusher's force limit). In the tests this
-//!   costs one more yield at the end of the plan; it has not been seen to rescue a run.
-//! - The one asymmetry that keeps the two from yielding to each other: a Pusher yields only
-//!   after it has pushed [`trade_min_travel`](PusherSteererParams::trade_min_travel) mm in its
-//!   current stint. A robot that has just become the Pusher and meets its partner still pushing
-//!   or holding stalls, and simply pushes again.
-//!
-//! # Signatures, for a program registry
-//!
-//! - `"pusher"`: `pusher(&robot, &PusherParams::default())`, no path; never returns but on a
-//!   bus error (`Result<Infallible, _>`).
-//! - `"steerer"`: `steerer(&robot, &path, &SteerParams { start, ..SteerParams::default() })`
-//!   with `path = Path::new(&points_mm)?` from the scenario's `path` (world frame, mm) and
-//!   `start` the robot's scenario pose (x mm, y mm, heading degrees): the pose its odometry's zero
-//!   stands for. Returns a [`Steered`] at the end of the path, leaving the robot braked.
-//! - Role trading: `pusher_steerer(&robot, &plan, Role::Steerer or Role::Pusher, &params)`,
-//!   both robots with the same plan and each its own `params.steer.start`.
-//!
-//! The Steerer's scenario pose must face the object (its heading points at the leading face),
-//! and its path starts where it stands. A [`Path`] holds at most
-//! [`MAX_PATH_POINTS`](crate::steer::MAX_PATH_POINTS) points.
-//!
-//! # Measured
-//!
-//! tests/steer.rs and tests/pusher_steerer.rs measure it (arcs, the 50 ft path, paths drawn at
-//! random, other boxes, back-and-fill); their rows in EXPERIMENTS.md say what each asserts. Past
-//! figures, and the brake's limits found on the way, are in docs/notes/circuits-history.md.
+//! The Steerer's scenario pose must face the object, and its path starts where it stands (at most
+//! [`MAX_PATH_POINTS`](crate::steer::MAX_PATH_POINTS) points). How each robot knows when to trade,
+//! the signatures for a program registry, and what the tests measure (tests/steer.rs,
+//! tests/pusher_steerer.rs, EXPERIMENTS.md): docs/notes/pusher-steerer.md.
 
 use core::convert::Infallible;
 
