@@ -5,18 +5,13 @@
 //!
 //! # What is exchanged
 //!
-//! The bus has no torque sensor: a [`Wheelbase`](mobot_core::bus::Wheelbase) axis reports its
-//! travel, velocity and whether it stalled at its force limit, not the force it applies. What
-//! each robot *can* sense about its point of contact is how far that point has advanced: its
-//! odometry projected on the line of pushing held since the start. That is what is exchanged.
-//! Two points of one rigid face a distance `d` apart advance by amounts that differ by
+//! The bus has no torque sensor, so each robot exchanges what it *can* sense about its point of
+//! contact: how far that point has advanced, its odometry projected on the line of pushing held
+//! since the start. Two points of one rigid face `d` apart advance by amounts that differ by
 //! `d · sin(turn)` when the face turns, so the pair of readings tells which way the object is
-//! turning, as the change of θ does in 2Mθ, but at the odometry's resolution (1 mm over
-//! `d` = 600 mm is 0.1°) instead of the bumper ring's ~3°. By the moment balance of
-//! [`two_m_theta`](mod@super::two_m_theta), a steady turn means the pushing robot nearer the centre of
-//! friction has reached its force limit (the sensed torque the footnote means, thresholded by
-//! the impediment detector) and the other one is winning; the cure is the same: both step toward
-//! the lagging robot.
+//! turning, as the change of θ does in 2Mθ, at the odometry's resolution instead of the bumper
+//! ring's; the cure is [`two_m_theta`](mod@super::two_m_theta)'s: both step toward the lagging
+//! robot.
 //!
 //! # The program
 //!
@@ -31,22 +26,13 @@
 //! that stalls at the force limit and is made again keeps its reference: the stall is the
 //! lagging robot at its limit, the very thing being watched.
 //!
-//! Communication also keeps the pair together: a robot that hears that its partner has begun a
-//! step it has not made itself makes the same step (the readings carry a step count, so a step
-//! is followed once, and two robots that decide at the same tick do not follow each other).
-//! 2Mθ's robots each read the turn themselves and sometimes only one of them steps. Unlike 2Mθ,
-//! a turn that goes on after a step is seen again (the reference is taken afresh after every
-//! step), so the robots step again.
+//! A robot that hears that its partner has begun a step it has not made itself makes the same
+//! step, so the pair keeps together.
 //!
-//! # What it costs that 2Mθ does not
-//!
-//! - The link, and [`MESSAGE_BITS`] per message at 100 Hz / `period` while pushing, plus one
-//!   per step.
-//! - Each robot must know whether it is the left or the right one of the pair ([`Shift`] as a
-//!   place): 2Mθ needs no such a priori information, because each robot reads the turn of the
-//!   face by itself.
-//! - Odometry: the reading drifts with the encoders' scale error, so a long push can see a
-//!   relative drift of the two robots as a turn (0.3 % of 3 m is 9 mm per robot).
+//! The link costs [`MESSAGE_BITS`] per message at 100 Hz / `period` while pushing, plus one per
+//! step; each robot must know whether it is the left or the right one ([`Shift`] as a place).
+//! What the readings tell and why, what else it costs that 2Mθ does not, and why a step is
+//! followed: docs/notes/two-m-communicating.md.
 //!
 //! [`prim_push`]: crate::prim_push::prim_push
 //! [`MESSAGE_BITS`]: crate::link::MESSAGE_BITS
