@@ -20,11 +20,8 @@
 //!   the face (the one nearest [`sonar_bearing`](GrazeParams::sonar_bearing) on the face's side)
 //!   has seen it at a range of at least [`near`](GrazeParams::near), and then loses the echo or
 //!   reads more than [`jump`](GrazeParams::jump) beyond the nearest range it has read: the face
-//!   has ended beside the robot. (The beam is 25° wide and reads its nearest echo, so past the
-//!   end its rear edge still finds the face behind, at a growing range, for a while: in the
-//!   experiment the range grows by 45 mm within 60 mm of the end and by 250 mm within 110 mm.)
-//!   Below `near` a lost echo is only the sonar's minimum range (the robot has closed in), not a
-//!   corner;
+//!   has ended beside the robot. Below `near` a lost echo is only the sonar's minimum range (the
+//!   robot has closed in), not a corner;
 //!
 //! and the second leg also ends, with (II), on having gone [`overshoot`](GrazeParams::overshoot)
 //! times as far as a face that went on would have needed for recontact. That is the corner
@@ -40,9 +37,7 @@
 //! (7.8 mm on TOMMY): 300 + 192 / tan 30° ≈ 633 mm with the defaults. The standoff is the
 //! back-off because the robot backs off square to the face.
 //!
-//! The sonar's minimum range (150 mm on the presets) is why there is a parallel leg at a
-//! standoff above it: on the converging leg the unit soon reads nothing, being too close, so a
-//! corner is seen by sonar only while the robot skims (or early in the second leg).
+//! Why there is a parallel leg, and what the beam sees past the end: docs/notes/graze.md.
 
 use mobot_core::bus::{BumperMask, BumperShape, Bus, Direction, SonarRing};
 use mobot_core::units::SonarId;

@@ -4,10 +4,11 @@
 //! robot to the face and to choose the correct pushing direction. Then, keeping that heading
 //! fixed, (prim-push) is invoked."
 //!
-//! The pushing direction makes an acute angle with the face, outside the friction cone (footnote
-//! 4), so the robot slides along the face as it pushes, toward its end: the push ends on a
-//! contact break (the robot slid past the end of the face, every switch open) or an impediment
-//! (the object would not move).
+//! The pushing direction is [`angle`](PushTrackParams::angle) off the face normal toward the
+//! [`slide`](PushTrackParams::slide) side, outside the friction cone (footnote 4), so the robot
+//! slides along the face as it pushes, toward its end: the push ends on a contact break (past the
+//! end of the face, every switch open for [`break_ticks`](PushTrackParams::break_ticks) ticks) or
+//! an impediment (the object would not move).
 //!
 //! # On a blade (section 7's transformation)
 //!
@@ -16,30 +17,27 @@
 //! circuits into other equivalent circuits, we have 'ported' our strategies" (section 7). Two
 //! vertices of push-track change on a blade; align before it and prim-push after it do not.
 //!
-//! - **Choosing the pushing direction.** A ring turns in place without moving its rim, so on
-//!   TOMMY it is one rotation, made touching the face. A blade turned in place sweeps its
-//!   leading end forward into the face (50 mm for CAMEL's 40° turn, its end switches 250 mm from
-//!   the centre), and the turn stalls against the object at once, leaving the robot square to
-//!   push straight on (so 8/20 runs slid to the end). On a blade the rotation is replaced by a
-//!   sequence that makes the same turn off the face: back off by
-//!   [`clear`](PushTrackParams::clear) ; rotate ; approach at the new heading until the leading
-//!   end switch closes ([`turn_to_push`]).
-//! - **The angle.** A disc touches a flat face level with its centre, whatever its heading; a
-//!   blade at an angle touches it with its leading end, which trails the centre by
-//!   `ρ sin(β − α)` along the face when the heading is α off the normal, β being that end
-//!   switch's bearing and ρ its distance from the centre (36.9° and 250 mm on CAMEL). The
-//!   push's line then passes nearer the middle of the face than a ring's would, and from the
-//!   face's first half it turns the object the wrong way for longer; that turns the face under
-//!   the held heading until the push is inside the friction cone and the slide stops (at 35° on
-//!   CAMEL 18/20 runs slid to the end; the two that stuck had started 280-290 mm into the first
-//!   half). So on a blade the line of pushing is at least β +
+//! - **Choosing the pushing direction.** A ring turns in place without moving its rim, so on TOMMY
+//!   it is one rotation, made touching the face. A blade turned in place sweeps its leading end
+//!   forward into the face (50 mm for CAMEL's 40° turn, its end switches 250 mm from the centre),
+//!   and the turn stalls against the object at once, leaving the robot square to push straight on.
+//!   On a blade the rotation is replaced by a sequence that makes the same turn off the face: back
+//!   off by [`clear`](PushTrackParams::clear) ; rotate ; approach at the new heading until the
+//!   leading end switch closes ([`turn_to_push`]).
+//! - **The angle.** A disc touches a flat face level with its centre, whatever its heading; a blade
+//!   at an angle touches it with its leading end, which trails the centre by `ρ sin(β − α)` along
+//!   the face when the heading is α off the normal, β being that end switch's bearing and ρ its
+//!   distance from the centre (36.9° and 250 mm on CAMEL). The push's line then passes nearer the
+//!   middle of the face than a ring's would, and from the face's first half it turns the object the
+//!   wrong way for longer; that turns the face under the held heading until the push is inside the
+//!   friction cone and the slide stops. So on a blade the line of pushing is at least β +
 //!   [`blade_margin`](PushTrackParams::blade_margin) off the normal ([`pushing_angle`]): the
-//!   leading end starts level with the centre or ahead of it toward the slide, as a ring's
-//!   contact does, and stays so until the face has turned by the margin.
+//!   leading end starts level with the centre or ahead of it toward the slide, as a ring's contact
+//!   does, and stays so until the face has turned by the margin.
 //!
-//! Then the blade's end touches the face as the ring's rim does, one point of contact at an
-//! angle outside the friction cone, and the same `(prim-push)` slides it along the face to the
-//! end: 20/20 runs on CAMEL in `tests/portability.rs`, as on TOMMY and LILY.
+//! Then the blade's end touches the face as the ring's rim does, one point of contact at an angle
+//! outside the friction cone, and the same `(prim-push)` slides it along the face to the end, on
+//! CAMEL as on TOMMY and LILY (`tests/portability.rs`; the runs: docs/notes/push-track.md).
 
 use mobot_core::bus::{BumperShape, Bus, Direction};
 use mobot_core::{MotionError, MotionStatus, Outcome, Robot};
