@@ -63,6 +63,7 @@ mod decimate;
 mod draw;
 mod frame;
 mod json;
+mod messages;
 mod reader;
 mod render;
 mod scene;
