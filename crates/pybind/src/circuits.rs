@@ -16,7 +16,7 @@ use mobot_core::{MotionError, MotionStatus};
 use crate::errors::invalid;
 use crate::motion;
 use crate::params::Params;
-use crate::world::{Handle, WorldCore};
+use crate::world_core::{Handle, WorldCore};
 
 /// What a circuit returned, before it becomes a Python value.
 pub(crate) enum Value {

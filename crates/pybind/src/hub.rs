@@ -15,7 +15,7 @@ use std::time::Duration;
 use pyo3::prelude::*;
 
 use crate::motion::MotionReq;
-use crate::world::WorldCore;
+use crate::world_core::WorldCore;
 
 /// A one-slot mailbox.
 pub(crate) struct Mailbox<T> {

@@ -18,6 +18,7 @@ mod sched;
 mod status;
 mod units;
 mod world;
+mod world_core;
 
 use pyo3::prelude::*;
 

@@ -18,7 +18,7 @@ use crate::errors::{AXIS_BUSY, IMPEDIMENT, MODULE_RESET, arg_error, invalid};
 use crate::robot::Robot;
 use crate::status::Status;
 use crate::units::{check_finite, check_positive};
-use crate::world::{Handle, WorldCore};
+use crate::world_core::{Handle, WorldCore};
 
 /// A motion asked for by a program: which robot, its keywords, its predicate, and whether
 /// `tolerate_impediments` was in force where it was called.

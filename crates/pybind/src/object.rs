@@ -2,7 +2,7 @@
 
 use pyo3::prelude::*;
 
-use crate::world::Handle;
+use crate::world_core::Handle;
 
 /// A piece of furniture in a world.
 #[pyclass(module = "mobot._mobot", frozen)]

@@ -8,7 +8,7 @@ use mobot_core::cache::WriteOut;
 use mobot_core::events::EndKind;
 use mobot_sim::BodyId;
 
-use crate::world::Sim;
+use crate::world_core::Sim;
 
 /// Poses of every robot and object at every control tick of a run.
 pub(crate) struct Trajectories {

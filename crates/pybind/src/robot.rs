@@ -12,7 +12,7 @@ use crate::errors::{arg_error, invalid, mobot_error};
 use crate::hub::{Msg, Reply, current_task, rpc, tolerate_step, tolerating};
 use crate::motion::{self, MotionReq};
 use crate::units::check_finite;
-use crate::world::Handle;
+use crate::world_core::Handle;
 
 /// A robot of a world.
 #[pyclass(module = "mobot._mobot", frozen)]

@@ -23,7 +23,8 @@ use crate::motion::{self, MotionWait};
 use crate::result::{RunResult, Trajectories};
 use crate::robot::Robot;
 use crate::scenario::Goal;
-use crate::world::{Handle, World, WorldCore};
+use crate::world::World;
+use crate::world_core::{Handle, WorldCore};
 
 /// What started a task.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
