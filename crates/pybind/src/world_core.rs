@@ -1,6 +1,7 @@
 //! The world's state on its own thread ([`WorldCore`]: the runner, the robots and objects by
 //! name, the scheduler of a run in progress) and the [`Handle`] through which Python objects and
-//! program threads reach it. Below the Python-facing classes and the scheduler: it uses neither.
+//! program threads reach it. The Python classes (`World`, `Robot`, `Object`, motions, circuits)
+//! reach the world only through these; it holds a run's `Sched` but uses no Python class.
 
 use std::cell::RefCell;
 use std::rc::Rc;
