@@ -105,9 +105,8 @@ fn every_builtin_loads_with_its_programs_and_takes_a_seed() {
 }
 
 /// Seeds run of each built-in: 20 of the quick ones; of the couch scenarios (10-30 s of wall time
-/// a run; ASYNC-ONLINE's own experiments are in mobot-circuits' tests, and the scenario files say
-/// what seeds 0-3 gave) seed 0 only, and of the 15 m path (3 s a run) 10, so that this file stays
-/// near a minute.
+/// a run; ASYNC-ONLINE's own experiments over many seeds are in mobot-circuits' tests) seed 0
+/// only, and of the 15 m path (3 s a run) 10, so that this file stays near a minute.
 fn seeds(name: &str) -> u64 {
     match name {
         "couch-reorient" | "reorient-team" => 1,
