@@ -1,7 +1,7 @@
 //! The `mobot` Python package's native module, `mobot._mobot` (pyo3 + maturin).
 //!
 //! Robot programs are plain blocking Python functions, each on a thread of its own, stepped in
-//! lockstep by the thread that owns the world ([`sched`]): a motion call blocks its program while
+//! lockstep by the thread that owns the world (`sched.rs`): a motion call blocks its program while
 //! the world advances, and the world advances only while every program waits on a motion or a
 //! sleep. The Python package around this module lives in `python/mobot`.
 
