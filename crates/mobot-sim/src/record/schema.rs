@@ -207,13 +207,66 @@ fn indices() -> Value {
     )
 }
 
+/// `foxglove.SceneEntity`: an entity's header fields, then one array per primitive kind.
 fn scene_entity() -> Value {
-    let key_value = record(
+    record(
+        "foxglove.SceneEntity",
+        "A visual element in a 3D scene. An entity may be composed of multiple primitives which all share the same frame of reference.",
+        &[
+            ("timestamp", time("Timestamp of the entity")),
+            ("frame_id", string("Frame of reference")),
+            (
+                "id",
+                string(
+                    "Identifier for the entity. A entity will replace any prior entity on the same topic with the same `id`.",
+                ),
+            ),
+            (
+                "lifetime",
+                duration(
+                    "Length of time (relative to `timestamp`) after which the entity should be automatically removed. Zero value indicates the entity should remain visible until it is replaced or deleted.",
+                ),
+            ),
+            (
+                "frame_locked",
+                boolean(
+                    "Whether the entity should keep its location in the fixed frame (false) or follow the frame specified in `frame_id` as it moves relative to the fixed frame (true)",
+                ),
+            ),
+            (
+                "metadata",
+                array(
+                    key_value_pair(),
+                    "Additional user-provided metadata associated with the entity. Keys must be unique.",
+                ),
+            ),
+            ("arrows", array(arrow(), "Arrow primitives")),
+            ("cubes", array(cube(), "Cube primitives")),
+            ("spheres", array(sphere(), "Sphere primitives")),
+            ("cylinders", array(cylinder(), "Cylinder primitives")),
+            ("lines", array(line(), "Line primitives")),
+            (
+                "triangles",
+                array(triangle_list(), "Triangle list primitives"),
+            ),
+            ("texts", array(text(), "Text primitives")),
+            ("models", array(model(), "Model primitives")),
+        ],
+    )
+}
+
+/// `foxglove.KeyValuePair`: an entity's metadata entry.
+fn key_value_pair() -> Value {
+    record(
         "foxglove.KeyValuePair",
         "A key with its associated value",
         &[("key", string("Key")), ("value", string("Value"))],
-    );
-    let arrow = record(
+    )
+}
+
+/// `foxglove.ArrowPrimitive`.
+fn arrow() -> Value {
+    record(
         "foxglove.ArrowPrimitive",
         "A primitive representing an arrow",
         &[
@@ -227,8 +280,12 @@ fn scene_entity() -> Value {
             ("head_diameter", number("Diameter of the arrow head")),
             ("color", color("Color of the arrow")),
         ],
-    );
-    let cube = record(
+    )
+}
+
+/// `foxglove.CubePrimitive`.
+fn cube() -> Value {
+    record(
         "foxglove.CubePrimitive",
         "A primitive representing a cube or rectangular prism",
         &[
@@ -239,8 +296,12 @@ fn scene_entity() -> Value {
             ("size", vector3("Size of the cube along each axis")),
             ("color", color("Color of the cube")),
         ],
-    );
-    let sphere = record(
+    )
+}
+
+/// `foxglove.SpherePrimitive`.
+fn sphere() -> Value {
+    record(
         "foxglove.SpherePrimitive",
         "A primitive representing a sphere or ellipsoid",
         &[
@@ -254,8 +315,12 @@ fn scene_entity() -> Value {
             ),
             ("color", color("Color of the sphere")),
         ],
-    );
-    let cylinder = record(
+    )
+}
+
+/// `foxglove.CylinderPrimitive`.
+fn cylinder() -> Value {
+    record(
         "foxglove.CylinderPrimitive",
         "A primitive representing a cylinder, elliptic cylinder, or truncated cone",
         &[
@@ -274,8 +339,12 @@ fn scene_entity() -> Value {
             ),
             ("color", color("Color of the cylinder")),
         ],
-    );
-    let line_type = enumeration(
+    )
+}
+
+/// `foxglove.LineType`: how a line primitive joins its points.
+fn line_type() -> Value {
+    enumeration(
         "foxglove.LineType",
         "Drawing primitive to use for lines",
         &[
@@ -295,12 +364,16 @@ fn scene_entity() -> Value {
                 "Individual line segments: 0-1, 2-3, 4-5, ...",
             ),
         ],
-    );
-    let line = record(
+    )
+}
+
+/// `foxglove.LinePrimitive`.
+fn line() -> Value {
+    record(
         "foxglove.LinePrimitive",
         "A primitive representing a series of points connected by lines",
         &[
-            ("type", line_type),
+            ("type", line_type()),
             ("pose", pose("Origin of lines relative to reference frame")),
             ("thickness", number("Line thickness")),
             (
@@ -321,8 +394,12 @@ fn scene_entity() -> Value {
             ),
             ("indices", indices()),
         ],
-    );
-    let triangles = record(
+    )
+}
+
+/// `foxglove.TriangleListPrimitive`.
+fn triangle_list() -> Value {
+    record(
         "foxglove.TriangleListPrimitive",
         "A primitive representing a set of triangles or a surface tiled by triangles",
         &[
@@ -347,8 +424,12 @@ fn scene_entity() -> Value {
             ),
             ("indices", indices()),
         ],
-    );
-    let text = record(
+    )
+}
+
+/// `foxglove.TextPrimitive`.
+fn text() -> Value {
+    record(
         "foxglove.TextPrimitive",
         "A primitive representing a text label",
         &[
@@ -373,8 +454,12 @@ fn scene_entity() -> Value {
             ("color", color("Color of the text")),
             ("text", string("Text")),
         ],
-    );
-    let model = record(
+    )
+}
+
+/// `foxglove.ModelPrimitive`.
+fn model() -> Value {
+    record(
         "foxglove.ModelPrimitive",
         "A primitive representing a 3D model file loaded from an external URL or embedded data",
         &[
@@ -407,47 +492,6 @@ fn scene_entity() -> Value {
                 "data",
                 json!({"type": "string", "contentEncoding": "base64", "description": "Embedded model. One of `url` or `data` should be provided."}),
             ),
-        ],
-    );
-    record(
-        "foxglove.SceneEntity",
-        "A visual element in a 3D scene. An entity may be composed of multiple primitives which all share the same frame of reference.",
-        &[
-            ("timestamp", time("Timestamp of the entity")),
-            ("frame_id", string("Frame of reference")),
-            (
-                "id",
-                string(
-                    "Identifier for the entity. A entity will replace any prior entity on the same topic with the same `id`.",
-                ),
-            ),
-            (
-                "lifetime",
-                duration(
-                    "Length of time (relative to `timestamp`) after which the entity should be automatically removed. Zero value indicates the entity should remain visible until it is replaced or deleted.",
-                ),
-            ),
-            (
-                "frame_locked",
-                boolean(
-                    "Whether the entity should keep its location in the fixed frame (false) or follow the frame specified in `frame_id` as it moves relative to the fixed frame (true)",
-                ),
-            ),
-            (
-                "metadata",
-                array(
-                    key_value,
-                    "Additional user-provided metadata associated with the entity. Keys must be unique.",
-                ),
-            ),
-            ("arrows", array(arrow, "Arrow primitives")),
-            ("cubes", array(cube, "Cube primitives")),
-            ("spheres", array(sphere, "Sphere primitives")),
-            ("cylinders", array(cylinder, "Cylinder primitives")),
-            ("lines", array(line, "Line primitives")),
-            ("triangles", array(triangles, "Triangle list primitives")),
-            ("texts", array(text, "Text primitives")),
-            ("models", array(model, "Model primitives")),
         ],
     )
 }
