@@ -4,25 +4,11 @@
 //! # What a recording holds
 //!
 //! Every message is JSON (`message_encoding = "json"`) with its JSON Schema embedded
-//! (`schema encoding = "jsonschema"`, [`schema`]):
-//!
-//! | topic | schema | when |
-//! | --- | --- | --- |
-//! | `/scene` | `foxglove.SceneUpdate` | at the start and once per simulated second: floor, walls, objects as outlines, robots as discs with a heading mark, each locked to its body's frame (z = 0) |
-//! | `/tf` | `foxglove.FrameTransforms` | at the scene rate (10 Hz by default): `world` → every object and robot |
-//! | `/log` | `foxglove.Log` | every event: impediments, contact changes, collisions, cache write-outs (a module reset's is a warning), motions, buttons; a blow-up is an error |
-//! | `/events` | `mobot.Event` | the same events, typed |
-//! | `/robot/NAME/sensors` | `mobot.Sensors` | every control tick by default: bumpers, sonar, odometry, motor effort |
-//! | `/robot/NAME/motion` | `mobot.Motion` | a motion's start and end, with how it ended |
-//! | `/robot/NAME/bus` | `mobot.BusStats` | at the scene rate: the write-through cache's counts |
-//! | `/object/NAME/pose` | `mobot.ObjectPose` | at the scene rate: pose, velocity and cumulative rotation (`turned`) |
-//!
-//! Log times never decrease in file order: a message is logged at the time of the tick that
-//! recorded it (an event's `timestamp` keeps the time its robot's core gave it).
-//!
-//! Units are the public ones (mm, degrees, seconds) on mobot's channels and metres/radians on
-//! Foxglove's (its 3D panel's). A metadata record named [`METADATA_NAME`] carries the scenario
-//! file's text, the seed and the mobot version, so a recording can be replayed.
+//! (`schema encoding = "jsonschema"`, [`schema`]): Foxglove's scene, transforms and log, and
+//! mobot's typed events, sensors, motions, bus counts and object poses. The channels, their
+//! schemas and rates: docs/recording.md. A metadata record named [`METADATA_NAME`] carries the
+//! scenario file's text, the seed and the mobot version, so a recording can be replayed. Log
+//! times never decrease in file order.
 //!
 //! # Pinned format
 //!
@@ -50,13 +36,8 @@
 //!
 //! # Cost
 //!
-//! With the default [`RecordOptions`] (sensors every control tick, scene at 10 Hz) two robots
-//! and a box record at about 118 kB per simulated second (sensors are 70 % of it; sampling them
-//! every tenth tick gives about 35 kB/s), and recording adds about 3 % to the wall time of the
-//! built-in `push-straight` (examples/record_cost.rs; 4-7 % on a lighter world) and about 6 % to
-//! the instructions of `couch-reorient` (BENCHMARKS.md). The messages written every tick or at
-//! the scene rate write their JSON by hand (the very text serde_json writes for them), and the
-//! scene's text is made once: through serde's generic path recording cost six times as much.
+//! The messages written every tick write their JSON by hand, and the scene's text is made once
+//! (what that saves, and a recording's size and time: BENCHMARKS.md, "Recording").
 
 mod compare;
 mod decimate;
