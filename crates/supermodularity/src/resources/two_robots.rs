@@ -33,11 +33,9 @@ pub(super) fn pusher(seed: u64) -> Scene {
     steer_and_push("pusher", seed)
 }
 
-/// A Steerer on the leading face and a Pusher (measured for "pusher") on the trailing face of a
-/// 20 kg box (tests/pusher_steerer_scene), 1.5 m straight; `name` is "steer", "steerer" or
-/// "pusher", the circuit measured.
-fn steer_and_push(name: &'static str, seed: u64) -> Scene {
-    let mut s = Scene::new(seed, if name == "pusher" { 20.0 } else { 40.0 });
+/// The Steerer and Pusher scenes' start: a 600 × 800 mm, 20 kg box on μ 0.5 at the origin and a
+/// robot square against its leading face (facing back along −x); returns that robot's x (m) and id.
+fn box_and_front_robot(s: &mut Scene) -> (f64, RobotId) {
     let mut spec = ObjectSpec::new(
         Shape::Box {
             width: 0.6,
@@ -53,6 +51,15 @@ fn steer_and_push(name: &'static str, seed: u64) -> Scene {
         y: 0.0,
         theta: std::f64::consts::PI,
     });
+    (x, front)
+}
+
+/// A Steerer on the leading face and a Pusher (measured for "pusher") on the trailing face of a
+/// 20 kg box (tests/pusher_steerer_scene), 1.5 m straight; `name` is "steer", "steerer" or
+/// "pusher", the circuit measured.
+fn steer_and_push(name: &'static str, seed: u64) -> Scene {
+    let mut s = Scene::new(seed, if name == "pusher" { 20.0 } else { 40.0 });
+    let (x, front) = box_and_front_robot(&mut s);
     // 60 mm off the middle and 8° off square, so its align turns (tests/steer.rs places it
     // 50-120 mm off).
     let rear = s.add_robot(Pose {
@@ -109,21 +116,7 @@ fn steer_and_push(name: &'static str, seed: u64) -> Scene {
 /// is pushed back and takes the Steerer's role; both measured.
 pub(super) fn pusher_steerer(seed: u64) -> Scene {
     let mut s = Scene::new(seed, 60.0);
-    let mut spec = ObjectSpec::new(
-        Shape::Box {
-            width: 0.6,
-            depth: 0.8,
-        },
-        20.0,
-    );
-    spec.floor_friction = 0.5;
-    s.add_object(&spec, Pose::default());
-    let x = 0.3 + R + 0.0005;
-    let front = s.add_robot(Pose {
-        x,
-        y: 0.0,
-        theta: std::f64::consts::PI,
-    });
+    let (x, front) = box_and_front_robot(&mut s);
     let rear = s.add_robot(behind(0.6, 0.0));
     let x0 = (x * 1000.0) as f32;
     let plan = [Path::new(&[[x0, 0.0], [x0 + 1000.0, 0.0]]).expect("two points")];
